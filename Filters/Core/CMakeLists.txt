@@ -1,0 +1,16 @@
+# SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The algorithm layer. It must not include VTK (checked by .ci/run).
+add_library(DelaunayMLSCore OBJECT
+  dmlsBigBallClassifier.cxx
+  dmlsCoconeSurface.cxx
+  dmlsDelaunay.cxx
+  dmlsKdTree.cxx
+  dmlsKernelMLS.cxx
+  dmlsParallel.cxx
+  dmlsPipeline.cxx
+  dmlsPreparedCloud.cxx)
+target_include_directories(DelaunayMLSCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+target_link_libraries(DelaunayMLSCore PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads)
+# CGAL's exact constructions are only used on near-flat cells; keep the build lean.
+target_compile_definitions(DelaunayMLSCore PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK)

@@ -1,0 +1,306 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dmlsBigBallClassifier.h"
+
+#include "dmlsDelaunay.h"
+#include "dmlsKdTree.h"
+#include "dmlsParallel.h"
+#include "dmlsPreparedCloud.h"
+
+#include <algorithm>
+#include <deque>
+#include <sstream>
+
+namespace dmls
+{
+namespace
+{
+constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
+
+// Sub-ranges of the caller's [0,1] progress bar for the steps of this stage.
+ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [=](double f) { return progress(from + (to - from) * f); };
+}
+
+void Report(const ProgressCallback& progress, double fraction)
+{
+  if (progress && !progress(fraction))
+  {
+    throw AbortedError();
+  }
+}
+
+double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  return values[mid];
+}
+} // namespace
+
+void ClassifierParameters::Validate() const
+{
+  if (!(this->Rho > 0.0) || !std::isfinite(this->Rho))
+  {
+    throw InvalidParameterError("Rho must be a finite number > 0");
+  }
+  if (this->KNeighbors < 1)
+  {
+    throw InvalidParameterError("KNeighbors must be >= 1");
+  }
+  if (!(this->ThetaFF > 0.0 && this->ThetaFF < 180.0))
+  {
+    throw InvalidParameterError("ThetaFF must lie in (0, 180) degrees");
+  }
+  if (!(this->ThetaIF > 0.0 && this->ThetaIF < 90.0))
+  {
+    throw InvalidParameterError("ThetaIF must lie in (0, 90) degrees");
+  }
+  if (!(this->OutlierSpacingFactor >= 1.0) || !std::isfinite(this->OutlierSpacingFactor))
+  {
+    throw InvalidParameterError("OutlierSpacingFactor must be a finite number >= 1");
+  }
+}
+
+std::vector<double> MeanNeighborDistances(
+  const std::vector<Vec3>& points, int k, int threads, const ProgressCallback& progress)
+{
+  std::vector<double> spacing(points.size(), 0.0);
+  if (points.size() < 2)
+  {
+    return spacing;
+  }
+  const std::size_t kEff = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, k)), points.size() - 1);
+  const KdTree tree(points);
+  ParallelFor(
+    points.size(), threads,
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<std::pair<double, KdTree::Index>> neighbors;
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        tree.KNearest(points[i], kEff, neighbors, static_cast<std::int64_t>(i));
+        double sum = 0.0;
+        for (const auto& n : neighbors)
+        {
+          sum += std::sqrt(n.first);
+        }
+        spacing[i] = neighbors.empty() ? 0.0 : sum / neighbors.size();
+      }
+    },
+    progress);
+  return spacing;
+}
+
+Classification ClassifyBigBalls(
+  const std::vector<Vec3>& points, const ClassifierParameters& parameters, const ProgressCallback& progress)
+{
+  parameters.Validate();
+  Classification result;
+  const std::size_t n = points.size();
+  result.Labels.assign(n, PointLabel::SmallBallsOnly);
+  result.InsideDirection.assign(n, Vec3{ 0.0, 0.0, 0.0 });
+  result.MeanNeighborDistance =
+    MeanNeighborDistances(points, parameters.KNeighbors, parameters.Threads, SubRange(progress, 0.0, 0.15));
+  if (n < 5 || AffineDimension(points) < 3)
+  {
+    result.Warnings.push_back("the points do not span 3D (fewer than 5 points, or all collinear or "
+                              "coplanar): no Delaunay balls were classified");
+    return result;
+  }
+
+  cgal::Delaunay triangulation;
+  cgal::Triangulate(points, triangulation);
+  Report(progress, 0.55);
+  if (triangulation.dimension() < 3)
+  {
+    result.Warnings.push_back("the Delaunay triangulation is not 3-dimensional: no balls were classified");
+    return result;
+  }
+  const std::vector<cgal::Delaunay::Cell_handle> cells = cgal::NumberFiniteCells(triangulation);
+  const std::size_t cellCount = cells.size();
+  Report(progress, 0.6);
+
+  const std::vector<double>& lambda = result.MeanNeighborDistance;
+  const double sparseSpacing = parameters.OutlierSpacingFactor * Median(lambda);
+  std::vector<Vec3> centers(cellCount);
+  std::vector<double> radii(cellCount, 0.0);
+  std::vector<std::uint8_t> usable(cellCount, 0), big(cellCount, 0), sparse(cellCount, 0);
+  ParallelFor(
+    cellCount, parameters.Threads,
+    [&](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        const auto& cell = cells[c];
+        usable[c] = cgal::RobustCircumcenter(cell, centers[c], radii[c]) ? 1 : 0;
+        double lo = lambda[cell->vertex(0)->info()], hi = lo;
+        for (int i = 1; i < 4; ++i)
+        {
+          const double l = lambda[cell->vertex(i)->info()];
+          lo = std::min(lo, l);
+          hi = std::max(hi, l);
+        }
+        const double reference = parameters.Rule == BigBallRule::AllVertices ? hi : lo;
+        big[c] = usable[c] && radii[c] > parameters.Rho * reference ? 1 : 0;
+        sparse[c] = usable[c] && parameters.TraverseSparseCells && hi > sparseSpacing ? 1 : 0;
+      }
+    },
+    SubRange(progress, 0.6, 0.75));
+
+  const double cosFF = std::cos(parameters.ThetaFF * DegreesToRadians);
+  const double sinIF = std::sin(parameters.ThetaIF * DegreesToRadians);
+  auto traversable = [&](std::size_t c) { return big[c] || sparse[c]; };
+  auto deepFiniteFinite = [&](std::size_t a, std::size_t b) {
+    const double ra = radii[a], rb = radii[b];
+    const double d2 = SquaredDistance(centers[a], centers[b]);
+    return d2 <= ra * ra + rb * rb - 2.0 * ra * rb * cosFF;
+  };
+  // Finite ball of cell `c` against the half-space beyond its hull facet opposite vertex i.
+  auto deepWithInfinity = [&](std::size_t c, int i) {
+    const auto& cell = cells[c];
+    const Vec3 apex = cgal::ToVec(cell->vertex(i)->point());
+    const Vec3 f0 = cgal::ToVec(cell->vertex((i + 1) % 4)->point());
+    const Vec3 f1 = cgal::ToVec(cell->vertex((i + 2) % 4)->point());
+    const Vec3 f2 = cgal::ToVec(cell->vertex((i + 3) % 4)->point());
+    Vec3 normal = Cross(f1 - f0, f2 - f0);
+    const double length = Norm(normal);
+    if (!(length > 0.0))
+    {
+      return false;
+    }
+    normal = (1.0 / length) * normal;
+    if (Dot(normal, apex - f0) > 0.0)
+    {
+      normal = -1.0 * normal;
+    }
+    const Vec3 facetCenter = cgal::ToVec(CGAL::circumcenter(cell->vertex((i + 1) % 4)->point(),
+      cell->vertex((i + 2) % 4)->point(), cell->vertex((i + 3) % 4)->point()));
+    if (Dot(centers[c] - facetCenter, normal) <= 0.0)
+    {
+      return false; // the ball does not bulge out of the hull
+    }
+    const double facetRadius = Distance(facetCenter, f0);
+    return facetRadius < sinIF * radii[c];
+  };
+
+  std::vector<std::uint8_t> outer(cellCount, 0);
+  std::deque<std::size_t> queue;
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    if (!traversable(c))
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      if (triangulation.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
+      {
+        outer[c] = 1;
+        queue.push_back(c);
+        break;
+      }
+    }
+  }
+  result.SeedCount = queue.size();
+  std::size_t visited = 0;
+  while (!queue.empty())
+  {
+    const std::size_t c = queue.front();
+    queue.pop_front();
+    if ((++visited & 0xffff) == 0)
+    {
+      Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const auto neighbor = cells[c]->neighbor(i);
+      const std::int64_t t = neighbor->info();
+      if (t < 0 || outer[t] || !traversable(t))
+      {
+        continue;
+      }
+      if (deepFiniteFinite(c, static_cast<std::size_t>(t)))
+      {
+        outer[t] = 1;
+        queue.push_back(static_cast<std::size_t>(t));
+      }
+    }
+  }
+  Report(progress, 0.9);
+
+  result.Balls.reserve(cellCount);
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    if (!usable[c])
+    {
+      ++result.DegenerateCount;
+      continue;
+    }
+    DelaunayBall ball;
+    ball.Center = centers[c];
+    ball.Radius = radii[c];
+    ball.Label = !big[c] ? BallLabel::Small : (outer[c] ? BallLabel::Outer : BallLabel::Inner);
+    for (int i = 0; i < 4; ++i)
+    {
+      ball.Vertices[i] = cells[c]->vertex(i)->info();
+    }
+    std::sort(ball.Vertices.begin(), ball.Vertices.end());
+    switch (ball.Label)
+    {
+      case BallLabel::Small:
+        ++result.SmallCount;
+        break;
+      case BallLabel::Outer:
+        ++result.OuterCount;
+        break;
+      case BallLabel::Inner:
+        ++result.InnerCount;
+        break;
+    }
+    if (ball.Label != BallLabel::Small)
+    {
+      const double sign = ball.Label == BallLabel::Inner ? 1.0 : -1.0;
+      for (std::uint32_t v : ball.Vertices)
+      {
+        const Vec3 toCenter = ball.Center - points[v];
+        const double length = Norm(toCenter);
+        if (length > 0.0)
+        {
+          result.InsideDirection[v] = result.InsideDirection[v] + (sign / length) * toCenter;
+        }
+        PointLabel& label = result.Labels[v];
+        if (ball.Label == BallLabel::Inner)
+        {
+          label = PointLabel::OnInnerBall;
+        }
+        else if (label == PointLabel::SmallBallsOnly)
+        {
+          label = PointLabel::OnOuterBall;
+        }
+      }
+    }
+    result.Balls.push_back(ball);
+  }
+  for (Vec3& direction : result.InsideDirection)
+  {
+    const double length = Norm(direction);
+    direction = length > 0.0 ? (1.0 / length) * direction : Vec3{ 0.0, 0.0, 0.0 };
+  }
+  if (result.SeedCount == 0)
+  {
+    result.Warnings.push_back("no big ball meets the unbounded side deeply: every big ball is "
+                              "labelled inner (typical of convex shapes)");
+  }
+  result.Valid = true;
+  Report(progress, 1.0);
+  return result;
+}
+} // namespace dmls

@@ -1,0 +1,86 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * Stage 1 of the method: Delaunay triangulation of P with exact predicates,
+ * mean k-nearest-neighbour spacing per point, big Delaunay balls, and their
+ * partition into outer and inner balls by a walk from the unbounded side
+ * across deep intersections only.
+ */
+#ifndef dmlsBigBallClassifier_h
+#define dmlsBigBallClassifier_h
+
+#include "dmlsTypes.h"
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace dmls
+{
+enum class BigBallRule : std::uint8_t
+{
+  AllVertices = 0, // R > rho * lambda(p) for every vertex p (the paper's wording)
+  AnyVertex = 1    // R > rho * lambda(p) for at least one vertex (the authors' code)
+};
+
+struct ClassifierParameters
+{
+  double Rho = 1.5;
+  int KNeighbors = 5;
+  BigBallRule Rule = BigBallRule::AllVertices;
+  /** Deep-intersection angle between two finite balls, degrees. */
+  double ThetaFF = 10.0;
+  /** Deep-intersection angle between a finite ball and a hull half-space, degrees. */
+  double ThetaIF = 5.0;
+  /**
+   * Let the walk cross cells that touch a sparse point (spacing above
+   * OutlierSpacingFactor x the median spacing) as if they were big: scattered
+   * outliers otherwise cut the outer space into pieces the walk cannot cross.
+   */
+  bool TraverseSparseCells = true;
+  double OutlierSpacingFactor = 3.0;
+  int Threads = 0;
+
+  /** Throws InvalidParameterError for values that make the method meaningless. */
+  void Validate() const;
+};
+
+struct DelaunayBall
+{
+  Vec3 Center;
+  double Radius;
+  BallLabel Label;
+  std::array<std::uint32_t, 4> Vertices;
+};
+
+struct Classification
+{
+  /** Per point: mean distance to its k nearest other points. */
+  std::vector<double> MeanNeighborDistance;
+  /** Per point: the most interior kind of big ball it lies on. */
+  std::vector<PointLabel> Labels;
+  /** Per point: unit vector pointing towards the inner side (zero when unknown). */
+  std::vector<Vec3> InsideDirection;
+  /** Finite, usable Delaunay balls, in a canonical order (sorted by vertex ids). */
+  std::vector<DelaunayBall> Balls;
+  std::size_t SmallCount = 0, OuterCount = 0, InnerCount = 0, DegenerateCount = 0;
+  std::size_t SeedCount = 0;
+  /** True when the points span 3D and the classification ran. */
+  bool Valid = false;
+  WarningList Warnings;
+};
+
+/**
+ * Classify the Delaunay balls of `points` (unique, finite). Fewer than 5 points
+ * or a flat/collinear set give Valid = false and a warning.
+ */
+Classification ClassifyBigBalls(const std::vector<Vec3>& points,
+  const ClassifierParameters& parameters, const ProgressCallback& progress = {});
+
+/** Mean distance from each point to its k nearest other points (k clipped to n-1). */
+std::vector<double> MeanNeighborDistances(
+  const std::vector<Vec3>& points, int k, int threads, const ProgressCallback& progress = {});
+} // namespace dmls
+
+#endif

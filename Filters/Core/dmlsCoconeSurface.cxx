@@ -1,0 +1,250 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dmlsCoconeSurface.h"
+
+#include "dmlsDelaunay.h"
+#include "dmlsParallel.h"
+#include "dmlsPreparedCloud.h"
+
+#include <algorithm>
+
+namespace dmls
+{
+namespace
+{
+constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
+
+void Report(const ProgressCallback& progress, double fraction)
+{
+  if (progress && !progress(fraction))
+  {
+    throw AbortedError();
+  }
+}
+
+Vec3 Normalized(const Vec3& v)
+{
+  const double length = Norm(v);
+  return length > 0.0 ? (1.0 / length) * v : Vec3{ 0.0, 0.0, 0.0 };
+}
+
+// Unit normal of the facet of `cell` opposite vertex i, pointing away from that vertex.
+Vec3 FacetNormalAwayFrom(const cgal::Delaunay::Cell_handle& cell, int i)
+{
+  const Vec3 apex = cgal::ToVec(cell->vertex(i)->point());
+  const Vec3 a = cgal::ToVec(cell->vertex((i + 1) % 4)->point());
+  const Vec3 b = cgal::ToVec(cell->vertex((i + 2) % 4)->point());
+  const Vec3 c = cgal::ToVec(cell->vertex((i + 3) % 4)->point());
+  Vec3 n = Normalized(Cross(b - a, c - a));
+  if (Dot(n, apex - a) > 0.0)
+  {
+    n = -1.0 * n;
+  }
+  return n;
+}
+} // namespace
+
+void CoconeParameters::Validate() const
+{
+  if (!(this->CoconeAngle > 0.0 && this->CoconeAngle < 90.0))
+  {
+    throw InvalidParameterError("CoconeAngle must lie in (0, 90) degrees");
+  }
+  if (!(this->MaximumEdgeFactor >= 0.0) || !std::isfinite(this->MaximumEdgeFactor))
+  {
+    throw InvalidParameterError("MaximumEdgeFactor must be a finite number >= 0");
+  }
+}
+
+TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
+  const std::vector<std::uint32_t>& sample, const CoconeParameters& parameters,
+  const ProgressCallback& progress)
+{
+  parameters.Validate();
+  TriangleSurface surface;
+  std::vector<Vec3> samplePoints;
+  samplePoints.reserve(sample.size());
+  for (std::uint32_t index : sample)
+  {
+    samplePoints.push_back(points[index]);
+  }
+  if (samplePoints.size() < 5 || AffineDimension(samplePoints) < 3)
+  {
+    surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");
+    return surface;
+  }
+  cgal::Delaunay triangulation;
+  cgal::Triangulate(samplePoints, triangulation);
+  if (triangulation.dimension() < 3)
+  {
+    surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");
+    return surface;
+  }
+  Report(progress, 0.4);
+  const std::vector<cgal::Delaunay::Cell_handle> cells = cgal::NumberFiniteCells(triangulation);
+  std::vector<Vec3> centers(cells.size());
+  std::vector<std::uint8_t> usable(cells.size(), 0);
+  ParallelFor(
+    cells.size(), parameters.Threads,
+    [&](std::size_t begin, std::size_t end) {
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        double radius;
+        usable[c] = cgal::RobustCircumcenter(cells[c], centers[c], radius) ? 1 : 0;
+      }
+    },
+    {});
+  Report(progress, 0.5);
+
+  // Pole vectors: towards the farthest Voronoi vertex, or along the mean outward
+  // normal of the incident hull facets when the Voronoi cell is unbounded.
+  std::vector<Vec3> pole(samplePoints.size(), Vec3{ 0.0, 0.0, 0.0 });
+  std::vector<cgal::Delaunay::Vertex_handle> vertices(samplePoints.size());
+  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+  {
+    vertices[v->info()] = v;
+  }
+  ParallelFor(
+    vertices.size(), parameters.Threads,
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<cgal::Delaunay::Cell_handle> incident;
+      for (std::size_t s = begin; s < end; ++s)
+      {
+        if (vertices[s] == cgal::Delaunay::Vertex_handle())
+        {
+          continue;
+        }
+        incident.clear();
+        triangulation.incident_cells(vertices[s], std::back_inserter(incident));
+        const Vec3& p = samplePoints[s];
+        Vec3 hullNormal{ 0.0, 0.0, 0.0 };
+        bool onHull = false;
+        double farthest = -1.0;
+        Vec3 direction{ 0.0, 0.0, 0.0 };
+        for (const auto& cell : incident)
+        {
+          if (triangulation.is_infinite(cell))
+          {
+            onHull = true;
+            const int infiniteIndex = cell->index(triangulation.infinite_vertex());
+            const auto finite = cell->neighbor(infiniteIndex);
+            hullNormal = hullNormal + FacetNormalAwayFrom(finite, finite->index(cell));
+            continue;
+          }
+          const std::int64_t c = cell->info();
+          if (!usable[c])
+          {
+            continue;
+          }
+          const double d2 = SquaredDistance(centers[c], p);
+          if (d2 > farthest)
+          {
+            farthest = d2;
+            direction = centers[c] - p;
+          }
+        }
+        pole[s] = Normalized(onHull ? hullNormal : direction);
+      }
+    },
+    {});
+  Report(progress, 0.7);
+
+  // Candidate triangles: the dual Voronoi edge meets the cocone of every vertex.
+  const double sinTheta = std::sin(parameters.CoconeAngle * DegreesToRadians);
+  auto meetsCocone = [&](std::uint32_t s, const Vec3& a, bool aIsDirection, const Vec3& b,
+                       bool bIsDirection) {
+    const Vec3& v = pole[s];
+    if (Norm(v) == 0.0)
+    {
+      return false;
+    }
+    const Vec3 da = aIsDirection ? a : a - samplePoints[s];
+    const Vec3 db = bIsDirection ? b : b - samplePoints[s];
+    const double la = Norm(da), lb = Norm(db);
+    const double ca = la > 0.0 ? Dot(da, v) / la : 0.0;
+    const double cb = lb > 0.0 ? Dot(db, v) / lb : 0.0;
+    return std::min(ca, cb) <= sinTheta && std::max(ca, cb) >= -sinTheta;
+  };
+  std::vector<std::array<std::uint32_t, 3>> candidates;
+  for (auto facet = triangulation.finite_facets_begin(); facet != triangulation.finite_facets_end();
+       ++facet)
+  {
+    auto cell = facet->first;
+    int index = facet->second;
+    auto other = cell->neighbor(index);
+    if (triangulation.is_infinite(cell))
+    {
+      std::swap(cell, other);
+      index = cell->index(other);
+    }
+    const std::int64_t a = cell->info();
+    if (a < 0 || !usable[a])
+    {
+      continue;
+    }
+    const bool ray = triangulation.is_infinite(other);
+    if (!ray && !usable[other->info()])
+    {
+      continue;
+    }
+    const Vec3 end = ray ? FacetNormalAwayFrom(cell, index) : centers[other->info()];
+    std::array<std::uint32_t, 3> triangle;
+    bool keep = true;
+    for (int k = 0; k < 3 && keep; ++k)
+    {
+      const std::uint32_t s = cell->vertex((index + 1 + k) % 4)->info();
+      triangle[k] = s;
+      keep = meetsCocone(s, centers[a], false, end, ray);
+    }
+    if (keep)
+    {
+      candidates.push_back(triangle);
+    }
+  }
+  Report(progress, 0.9);
+
+  if (parameters.MaximumEdgeFactor > 0.0 && !candidates.empty())
+  {
+    std::vector<double> longest(candidates.size());
+    for (std::size_t t = 0; t < candidates.size(); ++t)
+    {
+      const auto& tri = candidates[t];
+      longest[t] = std::max({ Distance(samplePoints[tri[0]], samplePoints[tri[1]]),
+        Distance(samplePoints[tri[1]], samplePoints[tri[2]]),
+        Distance(samplePoints[tri[2]], samplePoints[tri[0]]) });
+    }
+    std::vector<double> sorted = longest;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double limit = parameters.MaximumEdgeFactor * sorted[sorted.size() / 2];
+    std::vector<std::array<std::uint32_t, 3>> kept;
+    for (std::size_t t = 0; t < candidates.size(); ++t)
+    {
+      if (longest[t] <= limit)
+      {
+        kept.push_back(candidates[t]);
+      }
+    }
+    candidates.swap(kept);
+  }
+
+  surface.Triangles.reserve(candidates.size());
+  for (auto tri : candidates)
+  {
+    for (auto& v : tri)
+    {
+      v = sample[v];
+    }
+    // Canonical rotation: smallest index first, orientation preserved.
+    const int first = static_cast<int>(std::min_element(tri.begin(), tri.end()) - tri.begin());
+    std::rotate(tri.begin(), tri.begin() + first, tri.end());
+    surface.Triangles.push_back(tri);
+  }
+  std::sort(surface.Triangles.begin(), surface.Triangles.end());
+  if (surface.Triangles.empty())
+  {
+    surface.Warnings.push_back("Cocone found no candidate triangle");
+  }
+  Report(progress, 1.0);
+  return surface;
+}
+} // namespace dmls

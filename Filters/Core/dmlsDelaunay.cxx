@@ -1,0 +1,88 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dmlsDelaunay.h"
+
+#include <CGAL/Cartesian_converter.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <algorithm>
+#include <utility>
+
+namespace dmls
+{
+namespace cgal
+{
+void Triangulate(const std::vector<Vec3>& points, Delaunay& triangulation)
+{
+  std::vector<std::pair<Point, std::uint32_t>> input;
+  input.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    input.emplace_back(Point(points[i][0], points[i][1], points[i][2]), static_cast<std::uint32_t>(i));
+  }
+  triangulation.insert(input.begin(), input.end());
+}
+
+std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation)
+{
+  // CGAL's spatial sort shuffles with a process-wide random state, so the cell
+  // order of two identical runs can differ; sorting by vertex ids makes every
+  // per-cell output reproducible.
+  std::vector<std::pair<std::array<std::uint32_t, 4>, Delaunay::Cell_handle>> keyed;
+  keyed.reserve(triangulation.number_of_finite_cells());
+  for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end(); ++cell)
+  {
+    cell->info() = -1;
+    if (triangulation.is_infinite(cell))
+    {
+      continue;
+    }
+    std::array<std::uint32_t, 4> key{ cell->vertex(0)->info(), cell->vertex(1)->info(),
+      cell->vertex(2)->info(), cell->vertex(3)->info() };
+    std::sort(key.begin(), key.end());
+    keyed.emplace_back(key, cell);
+  }
+  std::sort(keyed.begin(), keyed.end(),
+    [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Delaunay::Cell_handle> cells;
+  cells.reserve(keyed.size());
+  for (std::size_t i = 0; i < keyed.size(); ++i)
+  {
+    keyed[i].second->info() = static_cast<std::int64_t>(i);
+    cells.push_back(keyed[i].second);
+  }
+  return cells;
+}
+
+bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double& radius)
+{
+  const Point& a = cell->vertex(0)->point();
+  const Point& b = cell->vertex(1)->point();
+  const Point& c = cell->vertex(2)->point();
+  const Point& d = cell->vertex(3)->point();
+  const Vec3 u = ToVec(b) - ToVec(a), v = ToVec(c) - ToVec(a), w = ToVec(d) - ToVec(a);
+  const double longest = std::sqrt(std::max({ Dot(u, u), Dot(v, v), Dot(w, w),
+    SquaredDistance(ToVec(b), ToVec(c)), SquaredDistance(ToVec(b), ToVec(d)),
+    SquaredDistance(ToVec(c), ToVec(d)) }));
+  const double volume6 = Dot(u, Cross(v, w));
+  if (std::abs(volume6) > 1e-12 * longest * longest * longest)
+  {
+    center = ToVec(CGAL::circumcenter(a, b, c, d));
+  }
+  else
+  {
+    using Exact = CGAL::Exact_predicates_exact_constructions_kernel;
+    CGAL::Cartesian_converter<Kernel, Exact> toExact;
+    CGAL::Cartesian_converter<Exact, Kernel> toInexact;
+    if (CGAL::orientation(a, b, c, d) == CGAL::COPLANAR)
+    {
+      return false;
+    }
+    center = ToVec(toInexact(CGAL::circumcenter(toExact(a), toExact(b), toExact(c), toExact(d))));
+  }
+  radius = Distance(center, ToVec(a));
+  return std::isfinite(center[0]) && std::isfinite(center[1]) && std::isfinite(center[2]) &&
+    std::isfinite(radius);
+}
+} // namespace cgal
+} // namespace dmls

@@ -1,0 +1,50 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * CGAL types of the algorithm layer. Private to the .cxx files of Filters/Core:
+ * no public header includes this.
+ */
+#ifndef dmlsDelaunay_h
+#define dmlsDelaunay_h
+
+#include "dmlsTypes.h"
+
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace dmls
+{
+namespace cgal
+{
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
+using CellBase = CGAL::Triangulation_cell_base_with_info_3<std::int64_t, Kernel>;
+using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
+using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
+using Point = Kernel::Point_3;
+
+/** Triangulate `points`; vertex info = point index. Finite cells get info 0..n-1, infinite -1. */
+void Triangulate(const std::vector<Vec3>& points, Delaunay& triangulation);
+
+/** Number the finite cells in a canonical order (by sorted vertex ids); returns their handles. */
+std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation);
+
+/**
+ * Circumcentre of a finite cell, recomputed with exact arithmetic when the cell
+ * is nearly flat. Returns false when no usable centre exists.
+ */
+bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double& radius);
+
+inline Vec3 ToVec(const Point& p)
+{
+  return { p.x(), p.y(), p.z() };
+}
+} // namespace cgal
+} // namespace dmls
+
+#endif

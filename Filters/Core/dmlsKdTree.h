@@ -1,0 +1,61 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * Static kd-tree over a fixed set of 3D points: k-nearest, nearest and radius
+ * queries. Queries are const and thread-safe; results are ordered by distance
+ * (ties by index), so they are deterministic.
+ */
+#ifndef dmlsKdTree_h
+#define dmlsKdTree_h
+
+#include "dmlsTypes.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace dmls
+{
+class KdTree
+{
+public:
+  using Index = std::uint32_t;
+
+  KdTree() = default;
+  /** The tree keeps a reference: `points` must outlive it and stay unchanged. */
+  explicit KdTree(const std::vector<Vec3>& points);
+
+  std::size_t Size() const { return this->Points ? this->Points->size() : 0; }
+
+  /**
+   * The k nearest points to `query` as (squared distance, index) pairs sorted
+   * by distance. Index `exclude` (e.g. the query point itself) is skipped.
+   */
+  void KNearest(const Vec3& query, std::size_t k, std::vector<std::pair<double, Index>>& result,
+    std::int64_t exclude = -1) const;
+
+  /** Index of the nearest point, or -1 for an empty tree. */
+  std::int64_t Nearest(const Vec3& query, double* squaredDistance = nullptr) const;
+
+  /** All indices within `radius` (closed ball), sorted by index. */
+  void WithinRadius(const Vec3& query, double radius, std::vector<Index>& result) const;
+
+private:
+  struct Node
+  {
+    double Split = 0.0;
+    std::uint32_t Begin = 0, End = 0; // range in Order for leaves
+    std::int32_t Left = -1, Right = -1;
+    std::uint8_t Axis = 0;
+  };
+  std::int32_t Build(std::uint32_t begin, std::uint32_t end, int depth);
+
+  const std::vector<Vec3>* Points = nullptr;
+  std::vector<Index> Order;
+  std::vector<Node> Nodes;
+  std::vector<Vec3> BoxMin, BoxMax;
+};
+} // namespace dmls
+
+#endif

@@ -1,0 +1,426 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dmlsKernelMLS.h"
+
+#include "dmlsKdTree.h"
+#include "dmlsParallel.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <numeric>
+
+namespace dmls
+{
+namespace
+{
+ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [=](double f) { return progress(from + (to - from) * f); };
+}
+
+struct Fit
+{
+  Vec3 Position;
+  Vec3 Normal{ 0.0, 0.0, 0.0 };
+  std::uint8_t Degree = 0;
+};
+
+/**
+ * Plane + height-polynomial fit to `neighbors` (positions in `source`), projecting x.
+ * With equal weights the plane is the exact minimiser of the MLS plane energy,
+ * so no non-linear iteration is needed.
+ */
+Fit FitAndProject(const Vec3& x, const std::vector<std::uint32_t>& neighbors,
+  const std::vector<Vec3>& source, double radius, const MlsParameters& parameters)
+{
+  Fit fit;
+  fit.Position = x;
+  const std::size_t m = neighbors.size();
+  if (m < static_cast<std::size_t>(std::max(3, parameters.MinimumPointsPlane)))
+  {
+    return fit;
+  }
+  std::vector<double> weights(m, 1.0);
+  if (parameters.Kernel == KernelShape::Gaussian && radius > 0.0)
+  {
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      weights[j] = std::exp(-SquaredDistance(source[neighbors[j]], x) / (radius * radius));
+    }
+  }
+  double totalWeight = 0.0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (std::size_t j = 0; j < m; ++j)
+  {
+    const Vec3& y = source[neighbors[j]];
+    centroid += weights[j] * Eigen::Vector3d(y[0], y[1], y[2]);
+    totalWeight += weights[j];
+  }
+  if (!(totalWeight > 0.0))
+  {
+    return fit;
+  }
+  centroid /= totalWeight;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (std::size_t j = 0; j < m; ++j)
+  {
+    const Vec3& y = source[neighbors[j]];
+    const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - centroid;
+    covariance += weights[j] * d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+  const Eigen::Vector3d values = eigen.eigenvalues();
+  if (!(values(2) > 0.0) || values(1) <= 1e-12 * values(2) || values(1) - values(0) < 1e-6 * values(2))
+  {
+    return fit; // collinear spread, or no dominant plane
+  }
+  const Eigen::Vector3d n = eigen.eigenvectors().col(0);
+  const Eigen::Vector3d e1 = eigen.eigenvectors().col(2);
+  const Eigen::Vector3d e2 = n.cross(e1);
+  const Eigen::Vector3d px(x[0], x[1], x[2]);
+  const Eigen::Vector3d q = px - (n.dot(px - centroid)) * n;
+  Eigen::Vector3d normal = n;
+  Eigen::Vector3d result = q;
+  fit.Degree = 1;
+
+  const bool quadratic = parameters.PolynomialDegree >= 2 &&
+    m >= static_cast<std::size_t>(std::max(6, parameters.MinimumPointsQuadratic));
+  if (quadratic)
+  {
+    double scale = 0.0;
+    for (std::size_t j = 0; j < m; ++j)
+    {
+      const Vec3& y = source[neighbors[j]];
+      const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - q;
+      scale = std::max(scale, (d - d.dot(n) * n).norm());
+    }
+    if (scale > 0.0)
+    {
+      Eigen::MatrixXd a(m, 6);
+      Eigen::VectorXd h(m);
+      for (std::size_t j = 0; j < m; ++j)
+      {
+        const Vec3& y = source[neighbors[j]];
+        const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - q;
+        const double u = d.dot(e1) / scale, v = d.dot(e2) / scale;
+        const double w = std::sqrt(weights[j]);
+        a.row(j) << w, w * u, w * v, w * u * u, w * u * v, w * v * v;
+        h(j) = w * d.dot(n);
+      }
+      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
+      qr.setThreshold(1e-10);
+      if (qr.rank() == 6)
+      {
+        const Eigen::VectorXd c = qr.solve(h);
+        if (c.allFinite())
+        {
+          result = q + c(0) * n;
+          normal = (n - (c(1) / scale) * e1 - (c(2) / scale) * e2).normalized();
+          fit.Degree = 2;
+        }
+      }
+    }
+  }
+  if (!result.allFinite() || !normal.allFinite())
+  {
+    fit.Degree = 0;
+    return fit;
+  }
+  fit.Position = { result(0), result(1), result(2) };
+  fit.Normal = { normal(0), normal(1), normal(2) };
+  return fit;
+}
+
+double Median(std::vector<double>& values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const std::size_t mid = values.size() / 2;
+  std::nth_element(values.begin(), values.begin() + mid, values.end());
+  return values[mid];
+}
+} // namespace
+
+void MlsParameters::Validate() const
+{
+  if (this->PolynomialDegree < 0 || this->PolynomialDegree > 2)
+  {
+    throw InvalidParameterError("PolynomialDegree must be 0, 1 or 2");
+  }
+  if (this->Passes < 1 || this->Passes > 100)
+  {
+    throw InvalidParameterError("Passes must lie in [1, 100]");
+  }
+  if (this->MinimumPointsPlane < 3 || this->MinimumPointsQuadratic < 6)
+  {
+    throw InvalidParameterError("MinimumPointsPlane must be >= 3 and MinimumPointsQuadratic >= 6");
+  }
+  if (!(this->RadiusClamp >= 0.0) || !std::isfinite(this->RadiusClamp) ||
+    (this->RadiusClamp > 0.0 && this->RadiusClamp < 1.0))
+  {
+    throw InvalidParameterError("RadiusClamp must be 0 (off) or a finite number >= 1");
+  }
+  if (!(this->ResidualThreshold >= 0.0) || !std::isfinite(this->ResidualThreshold))
+  {
+    throw InvalidParameterError("ResidualThreshold must be a finite number >= 0");
+  }
+}
+
+MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
+  const std::vector<std::array<std::uint32_t, 3>>& triangles,
+  const std::vector<Vec3>& insideDirection, const MlsParameters& parameters,
+  const ProgressCallback& progress)
+{
+  parameters.Validate();
+  const std::size_t n = points.size();
+  MlsResult result;
+  result.Positions = points;
+  result.Normals.assign(n, Vec3{ 0.0, 0.0, 0.0 });
+  result.SpreadRadius.assign(n, 0.0);
+  result.SpreadSize.assign(n, 0);
+  result.FitDegree.assign(n, 0);
+  result.Kept.assign(n, 0);
+  result.OnSurface.assign(n, 0);
+
+  // 1-rings and spread radii of the surface vertices.
+  std::vector<std::vector<std::uint32_t>> ring(n);
+  for (const auto& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ring[t[k]].push_back(t[(k + 1) % 3]);
+      ring[t[k]].push_back(t[(k + 2) % 3]);
+    }
+  }
+  std::vector<std::uint32_t> surfaceVertices;
+  for (std::uint32_t v = 0; v < n; ++v)
+  {
+    auto& r = ring[v];
+    if (r.empty())
+    {
+      continue;
+    }
+    std::sort(r.begin(), r.end());
+    r.erase(std::unique(r.begin(), r.end()), r.end());
+    double farthest = 0.0;
+    for (std::uint32_t w : r)
+    {
+      farthest = std::max(farthest, Distance(points[v], points[w]));
+    }
+    if (farthest > 0.0)
+    {
+      result.SpreadRadius[v] = farthest;
+      result.OnSurface[v] = 1;
+      surfaceVertices.push_back(v);
+    }
+  }
+  if (surfaceVertices.empty())
+  {
+    result.Warnings.push_back("the preliminary surface has no edge: the points are left unchanged");
+    return result;
+  }
+  if (parameters.RadiusClamp > 0.0)
+  {
+    std::vector<double> radii;
+    for (std::uint32_t v : surfaceVertices)
+    {
+      radii.push_back(result.SpreadRadius[v]);
+    }
+    const double limit = parameters.RadiusClamp * Median(radii);
+    for (std::uint32_t v : surfaceVertices)
+    {
+      result.SpreadRadius[v] = std::min(result.SpreadRadius[v], limit);
+    }
+  }
+
+  // P': the points near the preliminary surface.
+  std::vector<Vec3> surfacePoints;
+  for (std::uint32_t v : surfaceVertices)
+  {
+    surfacePoints.push_back(points[v]);
+  }
+  const KdTree surfaceTree(surfacePoints);
+  const KdTree allTree(points);
+  std::vector<std::uint32_t> nearestSurface(n, 0);
+  ParallelFor(
+    n, parameters.Threads,
+    [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        double d2 = 0.0;
+        nearestSurface[i] = surfaceVertices[surfaceTree.Nearest(points[i], &d2)];
+        if (parameters.Keep == KeepRule::NearNearestSurfaceVertex || result.OnSurface[i])
+        {
+          const double r = result.SpreadRadius[nearestSurface[i]];
+          result.Kept[i] = result.OnSurface[i] || d2 <= r * r ? 1 : 0;
+        }
+      }
+    },
+    SubRange(progress, 0.0, 0.15));
+  if (parameters.Keep == KeepRule::NearAnySurfaceVertex)
+  {
+    std::vector<KdTree::Index> hits;
+    for (std::uint32_t v : surfaceVertices)
+    {
+      allTree.WithinRadius(points[v], result.SpreadRadius[v], hits);
+      for (KdTree::Index h : hits)
+      {
+        result.Kept[h] = 1;
+      }
+    }
+  }
+  std::vector<std::uint32_t> keptIndices;
+  for (std::uint32_t i = 0; i < n; ++i)
+  {
+    if (result.Kept[i])
+    {
+      keptIndices.push_back(i);
+    }
+  }
+  std::vector<Vec3> keptPoints;
+  keptPoints.reserve(keptIndices.size());
+  for (std::uint32_t i : keptIndices)
+  {
+    keptPoints.push_back(points[i]);
+  }
+  const KdTree keptTree(keptPoints);
+
+  // Spreads (as indices into `points`), stored once and reused by every pass.
+  std::vector<std::vector<std::uint32_t>> spreads(keptIndices.size());
+  ParallelFor(
+    keptIndices.size(), parameters.Threads,
+    [&](std::size_t begin, std::size_t end) {
+      std::vector<KdTree::Index> hits;
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const std::uint32_t i = keptIndices[k];
+        std::vector<std::uint32_t>& spread = spreads[k];
+        if (result.OnSurface[i] && parameters.Spread == SpreadMode::OneRing)
+        {
+          spread.push_back(i);
+          for (std::uint32_t w : ring[i])
+          {
+            if (result.Kept[w])
+            {
+              spread.push_back(w);
+            }
+          }
+          std::sort(spread.begin(), spread.end());
+          continue;
+        }
+        const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
+        const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
+        keptTree.WithinRadius(center, result.SpreadRadius[s], hits);
+        spread.reserve(hits.size());
+        for (KdTree::Index h : hits)
+        {
+          spread.push_back(keptIndices[h]);
+        }
+      }
+    },
+    SubRange(progress, 0.15, 0.3));
+
+  // Jacobi passes: every fit of a pass reads the positions of the previous one.
+  std::vector<Vec3> current = points;
+  std::vector<Vec3> next = points;
+  const double passShare = 0.6 / parameters.Passes;
+  for (int pass = 0; pass < parameters.Passes; ++pass)
+  {
+    ParallelFor(
+      keptIndices.size(), parameters.Threads,
+      [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::uint32_t i = keptIndices[k];
+          const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
+          const Fit fit =
+            FitAndProject(current[i], spreads[k], current, result.SpreadRadius[s], parameters);
+          next[i] = fit.Position;
+          result.Normals[i] = fit.Normal;
+          result.FitDegree[i] = fit.Degree;
+          result.SpreadSize[i] = static_cast<std::int32_t>(spreads[k].size());
+        }
+      },
+      SubRange(progress, 0.3 + pass * passShare, 0.3 + (pass + 1) * passShare));
+    current.swap(next);
+  }
+
+  // Optional residual test: a point far off its own fit, relative to how far
+  // its spread moved, does not belong to the surface.
+  if (parameters.ResidualThreshold > 0.0)
+  {
+    std::vector<double> displacement(n, 0.0);
+    for (std::uint32_t i : keptIndices)
+    {
+      displacement[i] = Distance(points[i], current[i]);
+    }
+    std::vector<std::uint8_t> reject(n, 0);
+    ParallelFor(
+      keptIndices.size(), parameters.Threads,
+      [&](std::size_t begin, std::size_t end) {
+        std::vector<double> values;
+        for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::uint32_t i = keptIndices[k];
+          if (result.FitDegree[i] == 0 || spreads[k].size() < 6)
+          {
+            continue;
+          }
+          values.clear();
+          for (std::uint32_t j : spreads[k])
+          {
+            values.push_back(displacement[j]);
+          }
+          const double deviation = 1.4826 * Median(values);
+          reject[i] = deviation > 0.0 && displacement[i] > parameters.ResidualThreshold * deviation;
+        }
+      },
+      SubRange(progress, 0.9, 0.97));
+    for (std::uint32_t i : keptIndices)
+    {
+      if (reject[i])
+      {
+        result.Kept[i] = 0;
+      }
+    }
+  }
+
+  for (std::uint32_t i = 0; i < n; ++i)
+  {
+    if (!result.Kept[i])
+    {
+      ++result.OutlierCount;
+      result.Normals[i] = { 0.0, 0.0, 0.0 };
+      result.FitDegree[i] = 0;
+      continue;
+    }
+    result.Positions[i] = current[i];
+    const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
+    if (result.OnSurface[i] == 0)
+    {
+      result.SpreadRadius[i] = result.SpreadRadius[s];
+    }
+    const Vec3* inside = nullptr;
+    if (!insideDirection.empty())
+    {
+      inside = Norm(insideDirection[i]) > 0.0 ? &insideDirection[i] : &insideDirection[s];
+    }
+    if (inside && Dot(result.Normals[i], *inside) > 0.0)
+    {
+      result.Normals[i] = -1.0 * result.Normals[i];
+    }
+  }
+  if (progress && !progress(1.0))
+  {
+    throw AbortedError();
+  }
+  return result;
+}
+} // namespace dmls

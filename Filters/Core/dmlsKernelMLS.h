@@ -1,0 +1,95 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * Stage 3 of the method: MLS projection with the Delaunay kernel. The spread
+ * radius of a surface vertex q is the distance to its farthest neighbour on the
+ * preliminary surface; points near no surface vertex are outliers; each kept
+ * point is projected onto a plane + polynomial fitted to its spread.
+ */
+#ifndef dmlsKernelMLS_h
+#define dmlsKernelMLS_h
+
+#include "dmlsTypes.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace dmls
+{
+enum class SpreadMode : std::uint8_t
+{
+  OneRing = 0, // surface vertices: themselves and their 1-ring (the paper)
+  Ball = 1     // every point: the kept points within the spread radius
+};
+
+enum class SpreadCenter : std::uint8_t
+{
+  AtPoint = 0,        // ball of radius r_s around the point itself
+  AtSurfaceVertex = 1 // ball of radius r_s around its nearest surface vertex s
+};
+
+enum class KernelShape : std::uint8_t
+{
+  Box = 0,     // the Delaunay kernel: weight 1 inside the spread
+  Gaussian = 1 // exp(-d^2 / r^2)
+};
+
+enum class KeepRule : std::uint8_t
+{
+  NearAnySurfaceVertex = 0,    // the paper: within r_q of some surface vertex q
+  NearNearestSurfaceVertex = 1 // within r_s of the nearest surface vertex s
+};
+
+struct MlsParameters
+{
+  SpreadMode Spread = SpreadMode::Ball;
+  SpreadCenter Center = SpreadCenter::AtPoint;
+  KernelShape Kernel = KernelShape::Box;
+  KeepRule Keep = KeepRule::NearNearestSurfaceVertex;
+  int PolynomialDegree = 2; // 0 or 1: plane only, 2: quadratic
+  int Passes = 2;
+  int MinimumPointsQuadratic = 6;
+  int MinimumPointsPlane = 3;
+  /** Clamp every spread radius to this multiple of the median (0 = off). */
+  double RadiusClamp = 0.0;
+  /**
+   * Remove kept points farther than this many robust residual deviations from
+   * their fitted surface (0 = off).
+   */
+  double ResidualThreshold = 0.0;
+  bool DropOutliers = true;
+  int Threads = 0;
+
+  void Validate() const;
+};
+
+struct MlsResult
+{
+  /** Per point: position after projection (the input position when not projected). */
+  std::vector<Vec3> Positions;
+  /** Per point: unit normal of the fitted surface (zero when no fit). */
+  std::vector<Vec3> Normals;
+  std::vector<double> SpreadRadius;
+  std::vector<std::int32_t> SpreadSize;
+  /** 2 = quadratic, 1 = plane, 0 = unchanged. */
+  std::vector<std::uint8_t> FitDegree;
+  /** 1 when the point belongs to P' (near the preliminary surface). */
+  std::vector<std::uint8_t> Kept;
+  /** 1 when the point is a vertex of the preliminary surface. */
+  std::vector<std::uint8_t> OnSurface;
+  std::size_t OutlierCount = 0;
+  WarningList Warnings;
+};
+
+/**
+ * `triangles` index into `points`. `insideDirection` (per point, may be empty)
+ * orients the normals outward where it is known.
+ */
+MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
+  const std::vector<std::array<std::uint32_t, 3>>& triangles,
+  const std::vector<Vec3>& insideDirection, const MlsParameters& parameters,
+  const ProgressCallback& progress = {});
+} // namespace dmls
+
+#endif

@@ -1,0 +1,116 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dmlsPipeline.h"
+
+#include <chrono>
+
+namespace dmls
+{
+namespace
+{
+ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [=](double f) { return progress(from + (to - from) * f); };
+}
+
+double SecondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Append(WarningList& to, const WarningList& from)
+{
+  to.insert(to.end(), from.begin(), from.end());
+}
+} // namespace
+
+std::vector<std::uint32_t> SelectSample(
+  const Classification& balls, SampleSide side, SampleSource& source, WarningList& warnings)
+{
+  std::vector<std::uint32_t> inner, outer, all;
+  for (std::uint32_t i = 0; i < balls.Labels.size(); ++i)
+  {
+    all.push_back(i);
+    if (balls.Labels[i] == PointLabel::OnInnerBall)
+    {
+      inner.push_back(i);
+    }
+    else if (balls.Labels[i] == PointLabel::OnOuterBall)
+    {
+      outer.push_back(i);
+    }
+  }
+  // The outer sample is every point on an outer big ball, inner ones included.
+  std::vector<std::uint32_t> outerSide;
+  for (std::uint32_t i = 0; i < balls.Labels.size(); ++i)
+  {
+    if (balls.Labels[i] != PointLabel::SmallBallsOnly)
+    {
+      outerSide.push_back(i);
+    }
+  }
+  const std::size_t minimum = 4;
+  if (side == SampleSide::Inner && inner.size() >= minimum)
+  {
+    source = SampleSource::InnerBalls;
+    return inner;
+  }
+  if (outerSide.size() >= minimum)
+  {
+    if (side == SampleSide::Inner)
+    {
+      warnings.push_back("no inner big balls (an open surface or a single scan has no inside): "
+                         "the preliminary surface uses the points on outer big balls");
+    }
+    source = SampleSource::OuterBalls;
+    return outerSide;
+  }
+  warnings.push_back("too few points on big balls: the preliminary surface uses all points");
+  source = SampleSource::AllPoints;
+  return all;
+}
+
+SmoothingResult SmoothPointCloud(const double* xyz, std::size_t count,
+  const PipelineParameters& parameters, const ProgressCallback& progress)
+{
+  parameters.Classifier.Validate();
+  parameters.Cocone.Validate();
+  parameters.Mls.Validate();
+  SmoothingResult result;
+  result.Cloud = PrepareCloud(xyz, count);
+  if (result.Cloud.NonFiniteCount > 0)
+  {
+    result.Warnings.push_back(std::to_string(result.Cloud.NonFiniteCount) +
+      " points with NaN or infinite coordinates were removed");
+  }
+  const std::vector<Vec3>& points = result.Cloud.Points;
+
+  auto start = std::chrono::steady_clock::now();
+  result.Balls = ClassifyBigBalls(points, parameters.Classifier, SubRange(progress, 0.0, 0.45));
+  result.Times.ClassificationSeconds = SecondsSince(start);
+  Append(result.Warnings, result.Balls.Warnings);
+  if (!result.Balls.Valid)
+  {
+    return result;
+  }
+
+  start = std::chrono::steady_clock::now();
+  result.Sample = SelectSample(result.Balls, parameters.Side, result.Source, result.Warnings);
+  result.Surface = ReconstructCoconeSurface(
+    points, result.Sample, parameters.Cocone, SubRange(progress, 0.45, 0.7));
+  result.Times.SurfaceSeconds = SecondsSince(start);
+  Append(result.Warnings, result.Surface.Warnings);
+
+  start = std::chrono::steady_clock::now();
+  result.Smoothed = SmoothWithDelaunayKernel(points, result.Surface.Triangles,
+    result.Balls.InsideDirection, parameters.Mls, SubRange(progress, 0.7, 1.0));
+  result.Times.SmoothingSeconds = SecondsSince(start);
+  Append(result.Warnings, result.Smoothed.Warnings);
+  result.Processed = !result.Surface.Triangles.empty();
+  return result;
+}
+} // namespace dmls

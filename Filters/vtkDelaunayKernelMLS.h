@@ -1,0 +1,138 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkDelaunayKernelMLS
+ * @brief   MLS projection of a point cloud with the Delaunay kernel of a preliminary surface
+ *
+ * Third stage of the DelaunayMLS method. Input 0 is the point cloud; input 1
+ * the preliminary surface (vtkDelaunayPreliminarySurface), whose
+ * `vtkOriginalPointIds` name its vertices among the points of input 0 (without
+ * that array vertices are matched by position).
+ *
+ * The spread radius of a surface vertex is its distance to its farthest
+ * neighbour on the surface; a point not on the surface takes the radius of its
+ * nearest surface vertex. Points beyond that radius (KeepRule) are outliers.
+ * Each kept point is projected onto a plane + polynomial fitted, with the
+ * Box (0/1) or Gaussian kernel, to its spread: its 1-ring (ONE_RING) or the
+ * kept points within its spread radius (BALL, default). NumberOfPasses Jacobi
+ * passes are made. Normals are oriented outward when input 0 carries the
+ * classifier's `InsideDirection` array.
+ *
+ * Output ports: 0 "Smoothed Points" (as vtkDelaunayMLSSmoothing port 0),
+ * 1 "Smoothed Surface" (input 1's connectivity, smoothed vertices),
+ * 2 "Outliers" (removed points at their input positions).
+ *
+ * @sa vtkDelaunayMLSSmoothing vtkDelaunayPreliminarySurface
+ */
+#ifndef vtkDelaunayKernelMLS_h
+#define vtkDelaunayKernelMLS_h
+
+#include "DelaunayMLSModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class DELAUNAYMLS_EXPORT vtkDelaunayKernelMLS : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkDelaunayKernelMLS* New();
+  vtkTypeMacro(vtkDelaunayKernelMLS, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** The preliminary surface (input port 1). */
+  void SetSurfaceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetSurfaceData(vtkDataObject* surface) { this->SetInputData(1, surface); }
+
+  ///@{
+  /** 0: 1-ring spreads (the paper); 1: ball spreads (default). */
+  vtkSetMacro(SpreadMode, int);
+  vtkGetMacro(SpreadMode, int);
+  ///@}
+
+  ///@{
+  /** Centre of the spread ball of a non-surface point: 0 the point (default), 1 its surface vertex. */
+  vtkSetMacro(SpreadCenter, int);
+  vtkGetMacro(SpreadCenter, int);
+  ///@}
+
+  ///@{
+  /** 0: Box (Delaunay) kernel (default); 1: Gaussian. */
+  vtkSetMacro(Kernel, int);
+  vtkGetMacro(Kernel, int);
+  ///@}
+
+  ///@{
+  /** 0: keep points near any surface vertex (the paper); 1: near the nearest one (default). */
+  vtkSetMacro(KeepRule, int);
+  vtkGetMacro(KeepRule, int);
+  ///@}
+
+  ///@{
+  /** Degree of the height polynomial, 0..2 (default 2). */
+  vtkSetMacro(PolynomialDegree, int);
+  vtkGetMacro(PolynomialDegree, int);
+  ///@}
+
+  ///@{
+  /** Jacobi passes (default 2). */
+  vtkSetMacro(NumberOfPasses, int);
+  vtkGetMacro(NumberOfPasses, int);
+  ///@}
+
+  ///@{
+  /** Smallest spread for a quadratic (6) and for a plane (3). */
+  vtkSetMacro(MinimumPointsQuadratic, int);
+  vtkGetMacro(MinimumPointsQuadratic, int);
+  vtkSetMacro(MinimumPointsPlane, int);
+  vtkGetMacro(MinimumPointsPlane, int);
+  ///@}
+
+  ///@{
+  /** Clamp spread radii to this multiple of their median (0 = off). */
+  vtkSetMacro(RadiusClamp, double);
+  vtkGetMacro(RadiusClamp, double);
+  ///@}
+
+  ///@{
+  /** Residual outlier test threshold in robust deviations (0 = off). */
+  vtkSetMacro(ResidualThreshold, double);
+  vtkGetMacro(ResidualThreshold, double);
+  ///@}
+
+  ///@{
+  /** Remove outliers from port 0 (default) or keep them flagged. */
+  vtkSetMacro(DropOutliers, bool);
+  vtkGetMacro(DropOutliers, bool);
+  vtkBooleanMacro(DropOutliers, bool);
+  ///@}
+
+  ///@{
+  /** Threads (0 = every core, default). */
+  vtkSetMacro(NumberOfThreads, int);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkDelaunayKernelMLS();
+  ~vtkDelaunayKernelMLS() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SpreadMode = 1;
+  int SpreadCenter = 0;
+  int Kernel = 0;
+  int KeepRule = 1;
+  int PolynomialDegree = 2;
+  int NumberOfPasses = 2;
+  int MinimumPointsQuadratic = 6;
+  int MinimumPointsPlane = 3;
+  double RadiusClamp = 0.0;
+  double ResidualThreshold = 0.0;
+  bool DropOutliers = true;
+  int NumberOfThreads = 0;
+
+private:
+  vtkDelaunayKernelMLS(const vtkDelaunayKernelMLS&) = delete;
+  void operator=(const vtkDelaunayKernelMLS&) = delete;
+};
+
+#endif

@@ -1,0 +1,67 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * Private helpers shared by the DelaunayMLS filters: VTK data <-> the plain
+ * arrays of the algorithm layer, output assembly and progress forwarding.
+ * Not installed, not wrapped.
+ */
+#ifndef vtkDelaunayMLSConversion_h
+#define vtkDelaunayMLSConversion_h
+
+#include "dmlsPipeline.h"
+#include "vtkType.h" // For vtkIdType
+
+#include <cstdint>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkPointSet;
+class vtkPolyData;
+
+namespace vtkDelaunayMLSConversion
+{
+/** Interleaved double coordinates of every point of `input`. */
+std::vector<double> Coordinates(vtkPointSet* input);
+
+/** Progress of `algorithm` from `from` to `to`; returns false once Abort was requested. */
+dmls::ProgressCallback Progress(vtkAlgorithm* algorithm, double from, double to);
+
+/** Forward the algorithm layer's warnings through vtkWarningMacro. */
+void Warn(vtkAlgorithm* algorithm, const dmls::WarningList& warnings);
+
+/**
+ * Fill `output` with the input points `inputIds` at `positions` (one per id),
+ * all input point data copied, a vtkOriginalPointIds array and one vertex cell
+ * per point.
+ */
+void BuildPointOutput(vtkPointSet* input, const std::vector<vtkIdType>& inputIds,
+  const std::vector<dmls::Vec3>& positions, vtkPolyData* output);
+
+/** The input points (finite ones) with the classifier's per-point arrays. */
+void BuildClassifiedPoints(vtkPointSet* input, const dmls::PreparedCloud& cloud,
+  const dmls::Classification& balls, vtkPolyData* output);
+
+/** The Delaunay balls: centres as points with Radius and BallLabel arrays. */
+void BuildBalls(const dmls::PreparedCloud& cloud, const dmls::Classification& balls,
+  vtkPolyData* output);
+
+/**
+ * A triangle surface over unique points: the used vertices only, input point
+ * data and vtkOriginalPointIds of their representatives; positions in the input frame.
+ */
+void BuildSurface(vtkPointSet* input, const dmls::PreparedCloud& cloud,
+  const std::vector<dmls::Vec3>& localPositions,
+  const std::vector<std::array<std::uint32_t, 3>>& triangles, vtkPolyData* output);
+
+/**
+ * Smoothed points (port 0 of the MLS filters) and outliers (port 2) from an MLS
+ * result over `cloud`. Input points with non-finite coordinates go to the outliers.
+ */
+void BuildSmoothedOutputs(vtkPointSet* input, const dmls::PreparedCloud& cloud,
+  const dmls::MlsResult& mls, bool dropOutliers, vtkPolyData* smoothed, vtkPolyData* outliers);
+
+/** Input copied to a point output unchanged (the documented pass-through). */
+void PassThrough(vtkPointSet* input, vtkPolyData* output);
+} // namespace vtkDelaunayMLSConversion
+
+#endif

@@ -1,0 +1,315 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkDelaunayMLSSmoothing
+ * @brief   clean and smooth a noisy point cloud: big Delaunay balls, preliminary surface, Delaunay-kernel MLS
+ *
+ * vtkDelaunayMLSSmoothing runs the whole method of Dey, Goswami and Sun
+ * ("Smoothing Noisy Point Clouds with Delaunay Preprocessing and MLS") on any
+ * vtkPointSet, with no radius or neighbour count to guess:
+ *
+ * 1. The Delaunay triangulation of the points (CGAL, exact predicates) gives
+ *    Delaunay balls. A ball is *big* when its radius exceeds Rho times the mean
+ *    distance of its vertices to their KNeighbors nearest neighbours. Big balls
+ *    reached from the unbounded side through deep intersections are *outer*,
+ *    the others *inner*.
+ * 2. The preliminary surface is reconstructed with Cocone from the points on
+ *    inner big balls (outliers do not lie on them). Open scans have no inner
+ *    balls; the points on outer big balls are then used, with a warning.
+ * 3. Every surface vertex gets a spread radius (distance to its farthest
+ *    neighbour on the preliminary surface). Points farther than that from their
+ *    nearest surface vertex are outliers. Each kept point is projected onto a
+ *    plane + quadratic fitted to its spread with a 0/1 (Delaunay) kernel.
+ *
+ * The triangulation of the points is built once.
+ *
+ * Output ports:
+ * - 0 "Smoothed Points": the kept points at their smoothed positions, one vertex
+ *   cell each, with all input point data, `vtkOriginalPointIds` (input ids),
+ *   `SpreadRadius`, `SpreadSize`, `FitDegree` (2 quadratic, 1 plane, 0 unchanged),
+ *   `OnPreliminarySurface` and outward `Normals` where inside/outside is known.
+ *   With DropOutliers off every finite input point is kept and an `Outlier`
+ *   array marks the removed ones instead.
+ * - 1 "Smoothed Surface": the preliminary surface with its vertices at their
+ *   smoothed positions (same connectivity).
+ * - 2 "Outliers": the removed input points at their input positions, with their
+ *   point data and `vtkOriginalPointIds`; input points with NaN or infinite
+ *   coordinates are reported here too.
+ * - 3 "Preliminary Surface": the surface reconstructed from the inner-ball sample.
+ * - 4 "Balls": the Delaunay balls as centre points with `Radius` and `BallLabel`
+ *   (0 small, 1 outer, 2 inner); empty unless GenerateBalls is on.
+ * - 5 "Final Surface": a Cocone surface of the smoothed points; empty unless
+ *   GenerateFinalSurface is on.
+ *
+ * Degenerate input (fewer than 5 distinct points, all collinear or coplanar)
+ * is passed through unchanged to port 0 with a warning. Invalid parameters are
+ * reported as errors and produce empty outputs; they are never clamped.
+ *
+ * @warning The filter uses NumberOfThreads threads of its own (0 = all cores)
+ * whatever the vtkSMPTools backend; results do not depend on the thread count.
+ * Progress is reported through every stage and Abort is honoured.
+ *
+ * @sa vtkDelaunayBigBallClassifier vtkDelaunayPreliminarySurface vtkDelaunayKernelMLS
+ * vtkPointCloudFilter
+ */
+#ifndef vtkDelaunayMLSSmoothing_h
+#define vtkDelaunayMLSSmoothing_h
+
+#include "DelaunayMLSModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class DELAUNAYMLS_EXPORT vtkDelaunayMLSSmoothing : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkDelaunayMLSSmoothing* New();
+  vtkTypeMacro(vtkDelaunayMLSSmoothing, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum BigBallRules
+  {
+    ALL_VERTICES = 0,
+    ANY_VERTEX = 1
+  };
+  enum SampleSides
+  {
+    INNER_BALLS = 0,
+    OUTER_BALLS = 1
+  };
+  enum SpreadModes
+  {
+    ONE_RING = 0,
+    BALL = 1
+  };
+  enum SpreadCenters
+  {
+    AT_POINT = 0,
+    AT_SURFACE_VERTEX = 1
+  };
+  enum Kernels
+  {
+    BOX = 0,
+    GAUSSIAN = 1
+  };
+  enum KeepRules
+  {
+    NEAR_ANY_SURFACE_VERTEX = 0,
+    NEAR_NEAREST_SURFACE_VERTEX = 1
+  };
+
+  ///@{
+  /**
+   * Big-ball ratio: a Delaunay ball is big when its radius exceeds Rho times the
+   * mean neighbour distance of its vertices. Default 1.5; must be > 0.
+   */
+  vtkSetMacro(Rho, double);
+  vtkGetMacro(Rho, double);
+  ///@}
+
+  ///@{
+  /** Neighbours averaged for the mean neighbour distance. Default 5; must be >= 1. */
+  vtkSetMacro(KNeighbors, int);
+  vtkGetMacro(KNeighbors, int);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the big-ball test must hold for all four vertices (ALL_VERTICES,
+   * default, the paper's reading) or for one (ANY_VERTEX, the authors' code).
+   */
+  vtkSetMacro(BigBallRule, int);
+  vtkGetMacro(BigBallRule, int);
+  void SetBigBallRuleToAllVertices() { this->SetBigBallRule(ALL_VERTICES); }
+  void SetBigBallRuleToAnyVertex() { this->SetBigBallRule(ANY_VERTEX); }
+  ///@}
+
+  ///@{
+  /**
+   * Deep-intersection angles, in degrees: two adjacent big balls intersect
+   * deeply when the angle between their boundaries is below ThetaFF; a big ball
+   * and the unbounded side when it is below ThetaIF. Defaults 10 and 5.
+   */
+  vtkSetMacro(ThetaFF, double);
+  vtkGetMacro(ThetaFF, double);
+  vtkSetMacro(ThetaIF, double);
+  vtkGetMacro(ThetaIF, double);
+  ///@}
+
+  ///@{
+  /**
+   * Let the outer walk cross cells that touch a sparse point (mean neighbour
+   * distance above OutlierSpacingFactor times the median). Scattered outliers
+   * otherwise cut the outside into pieces the walk cannot reach. Default on, 3.
+   */
+  vtkSetMacro(TraverseSparseCells, bool);
+  vtkGetMacro(TraverseSparseCells, bool);
+  vtkBooleanMacro(TraverseSparseCells, bool);
+  vtkSetMacro(OutlierSpacingFactor, double);
+  vtkGetMacro(OutlierSpacingFactor, double);
+  ///@}
+
+  ///@{
+  /** Sample of the preliminary surface: points on inner (default) or outer big balls. */
+  vtkSetMacro(SampleSide, int);
+  vtkGetMacro(SampleSide, int);
+  ///@}
+
+  ///@{
+  /** Cocone half-angle in degrees (default 22.5). */
+  vtkSetMacro(CoconeAngle, double);
+  vtkGetMacro(CoconeAngle, double);
+  ///@}
+
+  ///@{
+  /**
+   * Drop preliminary-surface triangles whose longest edge exceeds this multiple
+   * of the median (0 = keep all, default).
+   */
+  vtkSetMacro(MaximumEdgeFactor, double);
+  vtkGetMacro(MaximumEdgeFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Spread of a surface vertex: its 1-ring (ONE_RING, the paper's literal
+   * reading) or every kept point within its spread radius (BALL, default).
+   */
+  vtkSetMacro(SpreadMode, int);
+  vtkGetMacro(SpreadMode, int);
+  ///@}
+
+  ///@{
+  /** Centre of the spread ball of a point that is not a surface vertex (default AT_POINT). */
+  vtkSetMacro(SpreadCenter, int);
+  vtkGetMacro(SpreadCenter, int);
+  ///@}
+
+  ///@{
+  /** MLS kernel: BOX (0/1, the Delaunay kernel, default) or GAUSSIAN. */
+  vtkSetMacro(Kernel, int);
+  vtkGetMacro(Kernel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Which points are kept: those within the spread radius of their nearest
+   * surface vertex (default) or of any surface vertex (the paper).
+   */
+  vtkSetMacro(KeepRule, int);
+  vtkGetMacro(KeepRule, int);
+  ///@}
+
+  ///@{
+  /** Degree of the height polynomial, 0..2 (default 2). */
+  vtkSetMacro(PolynomialDegree, int);
+  vtkGetMacro(PolynomialDegree, int);
+  ///@}
+
+  ///@{
+  /** MLS passes, each fitting on the previous positions (default 2). */
+  vtkSetMacro(NumberOfPasses, int);
+  vtkGetMacro(NumberOfPasses, int);
+  ///@}
+
+  ///@{
+  /** Smallest spread for a quadratic (default 6) and for a plane (default 3). */
+  vtkSetMacro(MinimumPointsQuadratic, int);
+  vtkGetMacro(MinimumPointsQuadratic, int);
+  vtkSetMacro(MinimumPointsPlane, int);
+  vtkGetMacro(MinimumPointsPlane, int);
+  ///@}
+
+  ///@{
+  /** Clamp spread radii to this multiple of their median (0 = off, default). */
+  vtkSetMacro(RadiusClamp, double);
+  vtkGetMacro(RadiusClamp, double);
+  ///@}
+
+  ///@{
+  /**
+   * Remove kept points that moved more than this many robust deviations of
+   * their spread's displacements (0 = off).
+   */
+  vtkSetMacro(ResidualThreshold, double);
+  vtkGetMacro(ResidualThreshold, double);
+  ///@}
+
+  ///@{
+  /** Remove outliers from port 0 (default on) or keep them flagged. */
+  vtkSetMacro(DropOutliers, bool);
+  vtkGetMacro(DropOutliers, bool);
+  vtkBooleanMacro(DropOutliers, bool);
+  ///@}
+
+  ///@{
+  /** Fill port 4 with the Delaunay balls (default off: about 6.5 balls per point). */
+  vtkSetMacro(GenerateBalls, bool);
+  vtkGetMacro(GenerateBalls, bool);
+  vtkBooleanMacro(GenerateBalls, bool);
+  ///@}
+
+  ///@{
+  /** Fill port 5 with a Cocone surface of the smoothed points (default off). */
+  vtkSetMacro(GenerateFinalSurface, bool);
+  vtkGetMacro(GenerateFinalSurface, bool);
+  vtkBooleanMacro(GenerateFinalSurface, bool);
+  ///@}
+
+  ///@{
+  /** Threads for the per-point stages; 0 (default) uses every core. */
+  vtkSetMacro(NumberOfThreads, int);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /** Seconds spent in each stage by the last run. */
+  vtkGetMacro(ClassificationTime, double);
+  vtkGetMacro(SurfaceTime, double);
+  vtkGetMacro(SmoothingTime, double);
+  ///@}
+
+  /** Number of outliers removed by the last run (NaN/Inf points included). */
+  vtkGetMacro(NumberOfOutliers, vtkIdType);
+
+protected:
+  vtkDelaunayMLSSmoothing();
+  ~vtkDelaunayMLSSmoothing() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Rho = 1.5;
+  int KNeighbors = 5;
+  int BigBallRule = ALL_VERTICES;
+  double ThetaFF = 10.0;
+  double ThetaIF = 5.0;
+  bool TraverseSparseCells = true;
+  double OutlierSpacingFactor = 3.0;
+  int SampleSide = INNER_BALLS;
+  double CoconeAngle = 22.5;
+  double MaximumEdgeFactor = 0.0;
+  int SpreadMode = BALL;
+  int SpreadCenter = AT_POINT;
+  int Kernel = BOX;
+  int KeepRule = NEAR_NEAREST_SURFACE_VERTEX;
+  int PolynomialDegree = 2;
+  int NumberOfPasses = 2;
+  int MinimumPointsQuadratic = 6;
+  int MinimumPointsPlane = 3;
+  double RadiusClamp = 0.0;
+  double ResidualThreshold = 0.0;
+  bool DropOutliers = true;
+  bool GenerateBalls = false;
+  bool GenerateFinalSurface = false;
+  int NumberOfThreads = 0;
+
+  double ClassificationTime = 0.0;
+  double SurfaceTime = 0.0;
+  double SmoothingTime = 0.0;
+  vtkIdType NumberOfOutliers = 0;
+
+private:
+  vtkDelaunayMLSSmoothing(const vtkDelaunayMLSSmoothing&) = delete;
+  void operator=(const vtkDelaunayMLSSmoothing&) = delete;
+};
+
+#endif

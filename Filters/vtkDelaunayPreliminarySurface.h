@@ -1,0 +1,93 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * @class   vtkDelaunayPreliminarySurface
+ * @brief   Cocone surface of the points on inner big Delaunay balls
+ *
+ * Second stage of the DelaunayMLS method. The sample is read from the
+ * `PointLabel` array written by vtkDelaunayBigBallClassifier (points on inner
+ * big balls, or on outer ones with SampleSide = OUTER_BALLS); without that
+ * array the filter classifies the input itself with the default parameters.
+ * With SampleSelection = ALL_POINTS every point is the sample: that is the
+ * final reconstruction of already smoothed points (the paper's Fig. 9).
+ *
+ * The sample is triangulated on its own (CGAL) and Cocone keeps the triangles
+ * whose dual Voronoi edge meets the cocone (half-angle CoconeAngle) of all
+ * three vertices.
+ *
+ * Output: the triangles over the used vertices, with all their input point
+ * data and `vtkOriginalPointIds` (ids into this filter's input), as
+ * vtkDelaunayKernelMLS expects on its second input. When an inner sample is
+ * missing (open scans have no inside) the outer sample, then all points, are
+ * used, with a warning.
+ *
+ * @sa vtkDelaunayBigBallClassifier vtkDelaunayKernelMLS vtkDelaunayMLSSmoothing
+ */
+#ifndef vtkDelaunayPreliminarySurface_h
+#define vtkDelaunayPreliminarySurface_h
+
+#include "DelaunayMLSModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class DELAUNAYMLS_EXPORT vtkDelaunayPreliminarySurface : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkDelaunayPreliminarySurface* New();
+  vtkTypeMacro(vtkDelaunayPreliminarySurface, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SampleSelections
+  {
+    BALL_LABELS = 0,
+    ALL_POINTS = 1
+  };
+
+  ///@{
+  /** Where the sample comes from: BALL_LABELS (default) or ALL_POINTS. */
+  vtkSetMacro(SampleSelection, int);
+  vtkGetMacro(SampleSelection, int);
+  ///@}
+
+  ///@{
+  /** With BALL_LABELS: points on inner (0, default) or outer (1) big balls. */
+  vtkSetMacro(SampleSide, int);
+  vtkGetMacro(SampleSide, int);
+  ///@}
+
+  ///@{
+  /** Cocone half-angle in degrees (default 22.5, in (0, 90)). */
+  vtkSetMacro(CoconeAngle, double);
+  vtkGetMacro(CoconeAngle, double);
+  ///@}
+
+  ///@{
+  /** Drop triangles whose longest edge exceeds this multiple of the median (0 = off). */
+  vtkSetMacro(MaximumEdgeFactor, double);
+  vtkGetMacro(MaximumEdgeFactor, double);
+  ///@}
+
+  ///@{
+  /** Threads (0 = every core, default). */
+  vtkSetMacro(NumberOfThreads, int);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+protected:
+  vtkDelaunayPreliminarySurface();
+  ~vtkDelaunayPreliminarySurface() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SampleSelection = BALL_LABELS;
+  int SampleSide = 0;
+  double CoconeAngle = 22.5;
+  double MaximumEdgeFactor = 0.0;
+  int NumberOfThreads = 0;
+
+private:
+  vtkDelaunayPreliminarySurface(const vtkDelaunayPreliminarySurface&) = delete;
+  void operator=(const vtkDelaunayPreliminarySurface&) = delete;
+};
+
+#endif

@@ -1,0 +1,326 @@
+<!-- SPDX-FileCopyrightText: 2026 DelaunayMLS contributors -->
+<!-- SPDX-License-Identifier: GPL-3.0-or-later -->
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+
+    <!-- ================================================================ -->
+    <SourceProxy name="DelaunayMLSSmoothing" class="vtkDelaunayMLSSmoothing" label="Delaunay MLS Smoothing">
+      <Documentation short_help="Remove outliers and smooth a noisy point cloud with no radius to guess."
+                     long_help="Remove outliers and smooth a noisy point cloud with Delaunay preprocessing and a Delaunay-kernel MLS.">
+Runs the whole DelaunayMLS method (Dey, Goswami and Sun) on a point cloud. The Delaunay
+triangulation of the points gives Delaunay balls; big balls that cannot be reached from the
+outside through deep intersections are inner. A preliminary surface is reconstructed with
+Cocone from the points on inner big balls, so outliers never reach it. Its edges give every
+point a spread radius adapted to the local sampling; points farther than that from the
+surface are outliers, the others are projected onto a plane + quadratic fitted to their
+spread. Outputs: Smoothed Points (coloured by SpreadRadius, with outward Normals), Smoothed
+Surface, Outliers, Preliminary Surface, Balls (optional) and Final Surface (optional). The
+defaults need no tuning; advanced properties expose the paper's literal reading.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>Any point set: a point cloud read from PLY/XYZ/VTP, or the points of a mesh.</Documentation>
+      </InputProperty>
+      <OutputPort name="Smoothed Points" index="0"/>
+      <OutputPort name="Smoothed Surface" index="1"/>
+      <OutputPort name="Outliers" index="2"/>
+      <OutputPort name="Preliminary Surface" index="3"/>
+      <OutputPort name="Balls" index="4"/>
+      <OutputPort name="Final Surface" index="5"/>
+
+      <DoubleVectorProperty name="Rho" command="SetRho" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0.1" max="10"/>
+        <Documentation>Big-ball ratio (default 1.5, the paper's value). A Delaunay ball is big when its radius exceeds Rho times the mean neighbour distance of its vertices. Larger values keep fewer, larger balls: raise it when thin parts are lost, lower it when noise is strong.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="KNeighbors" command="SetKNeighbors" number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>Neighbours averaged for the mean neighbour distance of a point (default 5, the paper's value).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BigBallRule" command="SetBigBallRule" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="All Vertices"/><Entry value="1" text="Any Vertex"/></EnumerationDomain>
+        <Documentation>All Vertices (default, the paper's wording): a ball is big only if the test holds for each of its four vertices, so balls touching sparse outliers are small. Any Vertex: one vertex suffices (the authors' code).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ThetaFF" command="SetThetaFF" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.5" max="179"/>
+        <Documentation>Deep-intersection angle between two adjacent big balls, in degrees (default 10). The outer walk crosses from one ball to the next only when the angle between their boundaries is smaller.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ThetaIF" command="SetThetaIF" number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.5" max="89"/>
+        <Documentation>Deep-intersection angle between a big ball and the unbounded side beyond a convex-hull facet, in degrees (default 5). Such balls start the outer walk.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TraverseSparseCells" command="SetTraverseSparseCells" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Let the outer walk cross tetrahedra that touch a sparse point (an outlier). Without it scattered outliers cut the outside into pieces, and outliers end up on inner balls. Default on.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OutlierSpacingFactor" command="SetOutlierSpacingFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100"/>
+        <Documentation>A point is sparse when its mean neighbour distance exceeds this multiple of the median (default 3).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SampleSide" command="SetSampleSide" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Inner Balls"/><Entry value="1" text="Outer Balls"/></EnumerationDomain>
+        <Documentation>Points the preliminary surface is built from: those on inner big balls (default, the paper) or on outer ones (the authors' code). Open scans have no inner balls; the outer sample is then used with a warning.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CoconeAngle" command="SetCoconeAngle" number_of_elements="1" default_values="22.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="89"/>
+        <Documentation>Cocone half-angle in degrees (default 22.5 = pi/8). A triangle is kept when its dual Voronoi edge meets the cocone of its three vertices.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumEdgeFactor" command="SetMaximumEdgeFactor" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Drop preliminary-surface triangles whose longest edge exceeds this multiple of the median (0 keeps all, the default).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SpreadMode" command="SetSpreadMode" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum"><Entry value="0" text="One Ring"/><Entry value="1" text="Ball"/></EnumerationDomain>
+        <Documentation>Spread of a surface vertex: Ball (default) uses every kept point within its spread radius; One Ring uses its neighbours on the preliminary surface (the paper's literal reading, which smooths little: about 7 points for a 6-coefficient quadratic).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SpreadCenter" command="SetSpreadCenter" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="At Point"/><Entry value="1" text="At Surface Vertex"/></EnumerationDomain>
+        <Documentation>Centre of the spread ball of a point that is not a surface vertex: the point itself (default) or its nearest surface vertex.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Kernel" command="SetKernel" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Box"/><Entry value="1" text="Gaussian"/></EnumerationDomain>
+        <Documentation>MLS kernel on the spread: Box (weight 1, the Delaunay kernel of the paper, default) or Gaussian exp(-d^2/r^2) with r the spread radius.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="KeepRule" command="SetKeepRule" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Near Any Surface Vertex"/><Entry value="1" text="Near Nearest Surface Vertex"/></EnumerationDomain>
+        <Documentation>Which points are kept: those within the spread radius of their nearest surface vertex (default; removes more outliers) or of any surface vertex (the paper).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PolynomialDegree" command="SetPolynomialDegree" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="2"/>
+        <Documentation>Degree of the height polynomial over the MLS plane: 2 (default) fits curvature, 0 or 1 projects onto the plane.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfPasses" command="SetNumberOfPasses" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="10"/>
+        <Documentation>MLS passes; each refits on the positions of the previous pass (default 2).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MinimumPointsQuadratic" command="SetMinimumPointsQuadratic" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="6" max="100"/>
+        <Documentation>Smallest spread fitted with a quadratic (default 6); smaller spreads are projected onto their plane.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MinimumPointsPlane" command="SetMinimumPointsPlane" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="3" max="100"/>
+        <Documentation>Smallest spread fitted at all (default 3); smaller spreads leave the point unchanged (FitDegree 0).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RadiusClamp" command="SetRadiusClamp" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Clamp every spread radius to this multiple of the median radius (0 = off, default). Guards against one long preliminary-surface edge.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ResidualThreshold" command="SetResidualThreshold" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Also remove kept points that moved more than this many robust deviations of their spread's displacements (0 = off, default).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DropOutliers" command="SetDropOutliers" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Remove outliers from Smoothed Points (default). When off they stay, unmoved, flagged by an Outlier array; the Outliers port lists them either way.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateBalls" command="SetGenerateBalls" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fill the Balls port with every Delaunay ball (centre, Radius, BallLabel). Off by default: there are about 6.5 balls per point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateFinalSurface" command="SetGenerateFinalSurface" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Fill the Final Surface port with a Cocone surface of the smoothed points (the paper's Fig. 9). Off by default: it costs one more Delaunay triangulation.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads for the per-point stages (0 = every core, default). The result does not depend on it.</Documentation>
+      </IntVectorProperty>
+
+      <PropertyGroup label="Big Delaunay Balls">
+        <Property name="Rho"/><Property name="KNeighbors"/><Property name="BigBallRule"/>
+        <Property name="ThetaFF"/><Property name="ThetaIF"/><Property name="TraverseSparseCells"/>
+        <Property name="OutlierSpacingFactor"/>
+      </PropertyGroup>
+      <PropertyGroup label="Preliminary Surface">
+        <Property name="SampleSide"/><Property name="CoconeAngle"/><Property name="MaximumEdgeFactor"/>
+      </PropertyGroup>
+      <PropertyGroup label="Delaunay-Kernel MLS">
+        <Property name="SpreadMode"/><Property name="SpreadCenter"/><Property name="Kernel"/>
+        <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
+        <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/>
+      </PropertyGroup>
+      <PropertyGroup label="Outputs">
+        <Property name="DropOutliers"/><Property name="GenerateBalls"/><Property name="GenerateFinalSurface"/>
+        <Property name="NumberOfThreads"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Point Cloud Cleaning"/>
+        <Representation view="RenderView" type="Points" port="0"/>
+        <Representation view="RenderView" type="Points" port="2"/>
+        <Representation view="RenderView" type="Points" port="4"/>
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="DelaunayMLSBigBallClassifier" class="vtkDelaunayBigBallClassifier" label="Delaunay Big-Ball Classifier">
+      <Documentation short_help="Label the Delaunay balls of a point cloud small, outer or inner."
+                     long_help="Label the Delaunay balls of a point cloud small, outer or inner (stage 1 of Delaunay MLS).">
+Builds the Delaunay triangulation of the points and labels each Delaunay ball: small (radius
+below Rho times the mean neighbour distance of its vertices), outer (reached from outside
+through deep intersections) or inner. Classified Points carries MeanNeighborDistance,
+PointLabel (0 small balls only, 1 outer, 2 inner) and InsideDirection; Balls holds one point
+per ball centre with Radius and BallLabel: show it with Point Gaussian scaled by Radius, or
+threshold BallLabel = 2 to see the inner balls (the paper's Fig. 1).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>The point cloud.</Documentation>
+      </InputProperty>
+      <OutputPort name="Classified Points" index="0"/>
+      <OutputPort name="Balls" index="1"/>
+      <DoubleVectorProperty name="Rho" command="SetRho" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0.1" max="10"/>
+        <Documentation>Big-ball ratio (default 1.5).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="KNeighbors" command="SetKNeighbors" number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>Neighbours of the mean neighbour distance (default 5).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="BigBallRule" command="SetBigBallRule" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="All Vertices"/><Entry value="1" text="Any Vertex"/></EnumerationDomain>
+        <Documentation>Whether the big-ball test must hold for all four vertices (default) or for one.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ThetaFF" command="SetThetaFF" number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.5" max="179"/>
+        <Documentation>Deep-intersection angle between adjacent big balls, degrees (default 10).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ThetaIF" command="SetThetaIF" number_of_elements="1" default_values="5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.5" max="89"/>
+        <Documentation>Deep-intersection angle against the unbounded side, degrees (default 5).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="TraverseSparseCells" command="SetTraverseSparseCells" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Let the outer walk cross tetrahedra touching sparse points (default on).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OutlierSpacingFactor" command="SetOutlierSpacingFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="100"/>
+        <Documentation>Sparse point: mean neighbour distance above this multiple of the median (default 3).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads (0 = every core).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Point Cloud Cleaning"/>
+        <Representation view="RenderView" type="Points" port="0"/>
+        <Representation view="RenderView" type="Points" port="1"/>
+      </Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="DelaunayMLSPreliminarySurface" class="vtkDelaunayPreliminarySurface" label="Delaunay Preliminary Surface">
+      <Documentation short_help="Cocone surface of the points on inner big Delaunay balls."
+                     long_help="Cocone surface of the points on inner big Delaunay balls (stage 2 of Delaunay MLS).">
+Reconstructs a triangle surface with Cocone from the points labelled by the Delaunay Big-Ball
+Classifier (PointLabel; without it the input is classified first). Set Sample Selection to
+All Points to reconstruct a surface from already smoothed points (the paper's Fig. 9).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>Classified points (or any point cloud).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SampleSelection" command="SetSampleSelection" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum"><Entry value="0" text="Ball Labels"/><Entry value="1" text="All Points"/></EnumerationDomain>
+        <Documentation>Ball Labels (default): the points on inner (or outer) big balls; All Points: every input point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SampleSide" command="SetSampleSide" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Inner Balls"/><Entry value="1" text="Outer Balls"/></EnumerationDomain>
+        <Documentation>With Ball Labels: points on inner (default) or outer big balls.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CoconeAngle" command="SetCoconeAngle" number_of_elements="1" default_values="22.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="89"/>
+        <Documentation>Cocone half-angle in degrees (default 22.5).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumEdgeFactor" command="SetMaximumEdgeFactor" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Drop triangles whose longest edge exceeds this multiple of the median (0 = off).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads (0 = every core).</Documentation>
+      </IntVectorProperty>
+      <Hints><ShowInMenu category="Point Cloud Cleaning"/></Hints>
+    </SourceProxy>
+
+    <!-- ================================================================ -->
+    <SourceProxy name="DelaunayMLSKernelSmoothing" class="vtkDelaunayKernelMLS" label="Delaunay Kernel MLS">
+      <Documentation short_help="MLS projection of a point cloud with the Delaunay kernel of a preliminary surface."
+                     long_help="MLS projection with the Delaunay kernel (stage 3 of Delaunay MLS).">
+Projects every point near the preliminary surface onto a plane + quadratic fitted to its
+spread, whose radius is the distance from its nearest surface vertex to that vertex's farthest
+surface neighbour. Points beyond it are outliers. Input is the point cloud (ideally the
+Classified Points, whose InsideDirection orients the normals); Surface is the Preliminary
+Surface.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>The point cloud to smooth.</Documentation>
+      </InputProperty>
+      <InputProperty name="Surface" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The preliminary surface; its vtkOriginalPointIds name its vertices among the input points.</Documentation>
+      </InputProperty>
+      <OutputPort name="Smoothed Points" index="0"/>
+      <OutputPort name="Smoothed Surface" index="1"/>
+      <OutputPort name="Outliers" index="2"/>
+      <IntVectorProperty name="SpreadMode" command="SetSpreadMode" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum"><Entry value="0" text="One Ring"/><Entry value="1" text="Ball"/></EnumerationDomain>
+        <Documentation>Ball (default) or One Ring (the paper's literal spread).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SpreadCenter" command="SetSpreadCenter" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="At Point"/><Entry value="1" text="At Surface Vertex"/></EnumerationDomain>
+        <Documentation>Centre of the spread ball of a non-surface point.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Kernel" command="SetKernel" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Box"/><Entry value="1" text="Gaussian"/></EnumerationDomain>
+        <Documentation>Box (Delaunay kernel, default) or Gaussian.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="KeepRule" command="SetKeepRule" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Near Any Surface Vertex"/><Entry value="1" text="Near Nearest Surface Vertex"/></EnumerationDomain>
+        <Documentation>Which points are kept (default: near their nearest surface vertex).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PolynomialDegree" command="SetPolynomialDegree" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="2"/>
+        <Documentation>Degree of the height polynomial (default 2).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfPasses" command="SetNumberOfPasses" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="1" max="10"/>
+        <Documentation>MLS passes (default 2).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MinimumPointsQuadratic" command="SetMinimumPointsQuadratic" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="6" max="100"/>
+        <Documentation>Smallest spread fitted with a quadratic (default 6).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MinimumPointsPlane" command="SetMinimumPointsPlane" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="3" max="100"/>
+        <Documentation>Smallest spread fitted at all (default 3).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RadiusClamp" command="SetRadiusClamp" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Clamp spread radii to this multiple of the median (0 = off).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ResidualThreshold" command="SetResidualThreshold" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Residual outlier test in robust deviations (0 = off).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="DropOutliers" command="SetDropOutliers" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Remove outliers from Smoothed Points (default on).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Threads (0 = every core).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Point Cloud Cleaning"/>
+        <Representation view="RenderView" type="Points" port="0"/>
+        <Representation view="RenderView" type="Points" port="2"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
