@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dmlsCoconeSurface.h"
 
+#include "dmlsBigBallClassifier.h"
 #include "dmlsDelaunay.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
@@ -54,6 +55,19 @@ void CoconeParameters::Validate() const
   {
     throw InvalidParameterError("MaximumEdgeFactor must be a finite number >= 0");
   }
+  if (!(this->EdgeSpacingFactor >= 0.0) || !std::isfinite(this->EdgeSpacingFactor))
+  {
+    throw InvalidParameterError("EdgeSpacingFactor must be a finite number >= 0");
+  }
+  if (!(this->SparseSampleFactor >= 0.0) || !std::isfinite(this->SparseSampleFactor) ||
+    (this->SparseSampleFactor > 0.0 && this->SparseSampleFactor < 1.0))
+  {
+    throw InvalidParameterError("SparseSampleFactor must be 0 (off) or a finite number >= 1");
+  }
+  if (!(this->MinimumComponentFraction >= 0.0 && this->MinimumComponentFraction <= 1.0))
+  {
+    throw InvalidParameterError("MinimumComponentFraction must lie in [0, 1]");
+  }
 }
 
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
@@ -67,6 +81,26 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   for (std::uint32_t index : sample)
   {
     samplePoints.push_back(points[index]);
+  }
+  std::vector<std::uint32_t> denseSample;
+  const std::vector<std::uint32_t>* used = &sample;
+  if (parameters.SparseSampleFactor > 0.0 && samplePoints.size() > 5)
+  {
+    const std::vector<double> spacing = MeanNeighborDistances(samplePoints, 5, parameters.Threads);
+    std::vector<double> sorted = spacing;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    const double limit = parameters.SparseSampleFactor * sorted[sorted.size() / 2];
+    std::vector<Vec3> densePoints;
+    for (std::size_t i = 0; i < sample.size(); ++i)
+    {
+      if (spacing[i] <= limit)
+      {
+        denseSample.push_back(sample[i]);
+        densePoints.push_back(samplePoints[i]);
+      }
+    }
+    samplePoints.swap(densePoints);
+    used = &denseSample;
   }
   if (samplePoints.size() < 5 || AffineDimension(samplePoints) < 3)
   {
@@ -227,12 +261,83 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     candidates.swap(kept);
   }
 
+  if (parameters.EdgeSpacingFactor > 0.0 && !candidates.empty())
+  {
+    const std::vector<double> spacing =
+      MeanNeighborDistances(samplePoints, 5, parameters.Threads);
+    auto tooLong = [&](std::uint32_t a, std::uint32_t b) {
+      return Distance(samplePoints[a], samplePoints[b]) >
+        parameters.EdgeSpacingFactor * std::min(spacing[a], spacing[b]);
+    };
+    std::vector<std::array<std::uint32_t, 3>> kept;
+    for (const auto& t : candidates)
+    {
+      if (!tooLong(t[0], t[1]) && !tooLong(t[1], t[2]) && !tooLong(t[2], t[0]))
+      {
+        kept.push_back(t);
+      }
+    }
+    candidates.swap(kept);
+  }
+  if (parameters.MinimumComponentFraction > 0.0 && !candidates.empty())
+  {
+    // Union-find over the vertices of the remaining triangles.
+    std::vector<std::uint32_t> parent(samplePoints.size());
+    for (std::uint32_t i = 0; i < parent.size(); ++i)
+    {
+      parent[i] = i;
+    }
+    auto find = [&](std::uint32_t x) {
+      while (parent[x] != x)
+      {
+        parent[x] = parent[parent[x]];
+        x = parent[x];
+      }
+      return x;
+    };
+    for (const auto& t : candidates)
+    {
+      for (int k = 1; k < 3; ++k)
+      {
+        const std::uint32_t a = find(t[0]), b = find(t[k]);
+        if (a != b)
+        {
+          parent[std::max(a, b)] = std::min(a, b);
+        }
+      }
+    }
+    std::vector<std::uint8_t> used(samplePoints.size(), 0);
+    for (const auto& t : candidates)
+    {
+      used[t[0]] = used[t[1]] = used[t[2]] = 1;
+    }
+    std::vector<std::size_t> size(samplePoints.size(), 0);
+    std::size_t largest = 0;
+    for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
+    {
+      if (used[v])
+      {
+        largest = std::max(largest, ++size[find(v)]);
+      }
+    }
+    const double minimum = parameters.MinimumComponentFraction * static_cast<double>(largest);
+    std::vector<std::array<std::uint32_t, 3>> kept;
+    for (const auto& t : candidates)
+    {
+      if (static_cast<double>(size[find(t[0])]) >= minimum)
+      {
+        kept.push_back(t);
+      }
+    }
+    candidates.swap(kept);
+  }
+
   surface.Triangles.reserve(candidates.size());
   for (auto tri : candidates)
   {
     for (auto& v : tri)
     {
-      v = sample[v];
+      v = (*used)[v];
     }
     // Canonical rotation: smallest index first, orientation preserved.
     const int first = static_cast<int>(std::min_element(tri.begin(), tri.end()) - tri.begin());

@@ -26,6 +26,23 @@ struct CoconeParameters
    * median candidate edge (0 = keep all): such edges bridge gaps, not surface.
    */
   double MaximumEdgeFactor = 0.0;
+  /**
+   * Drop triangles with an edge longer than this multiple of the smaller mean
+   * neighbour distance of its two ends (0 = off): an edge from a surface point
+   * to a stray point is long compared with the surface point's own spacing.
+   */
+  double EdgeSpacingFactor = 3.0;
+  /**
+   * Drop connected pieces of the surface with fewer vertices than this share
+   * of the largest piece (0 = off): clusters of outliers form small sheets of
+   * their own once their bridges are cut.
+   */
+  double MinimumComponentFraction = 0.05;
+  /**
+   * Leave out of the triangulation sample points whose mean neighbour distance
+   * (within the sample) exceeds this multiple of the median (0 = off).
+   */
+  double SparseSampleFactor = 3.0;
   int Threads = 0;
 
   void Validate() const;

@@ -423,4 +423,54 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   }
   return result;
 }
+
+MlsResult SmoothWithNearestNeighbors(
+  const std::vector<Vec3>& points, int k, const MlsParameters& parameters, const ProgressCallback& progress)
+{
+  parameters.Validate();
+  if (k < 3)
+  {
+    throw InvalidParameterError("k must be >= 3");
+  }
+  const std::size_t n = points.size();
+  MlsResult result;
+  result.Positions = points;
+  result.Normals.assign(n, Vec3{ 0.0, 0.0, 0.0 });
+  result.SpreadRadius.assign(n, 0.0);
+  result.SpreadSize.assign(n, 0);
+  result.FitDegree.assign(n, 0);
+  result.Kept.assign(n, 1);
+  result.OnSurface.assign(n, 0);
+  const KdTree tree(points);
+  std::vector<Vec3> current = points, next = points;
+  for (int pass = 0; pass < parameters.Passes; ++pass)
+  {
+    ParallelFor(
+      n, parameters.Threads,
+      [&](std::size_t begin, std::size_t end) {
+        std::vector<std::pair<double, KdTree::Index>> neighbors;
+        std::vector<std::uint32_t> spread;
+        for (std::size_t i = begin; i < end; ++i)
+        {
+          tree.KNearest(points[i], static_cast<std::size_t>(k), neighbors);
+          spread.clear();
+          for (const auto& nb : neighbors)
+          {
+            spread.push_back(nb.second);
+          }
+          const double radius = neighbors.empty() ? 0.0 : std::sqrt(neighbors.back().first);
+          const Fit fit = FitAndProject(current[i], spread, current, radius, parameters);
+          next[i] = fit.Position;
+          result.Normals[i] = fit.Normal;
+          result.FitDegree[i] = fit.Degree;
+          result.SpreadRadius[i] = radius;
+          result.SpreadSize[i] = static_cast<std::int32_t>(spread.size());
+        }
+      },
+      progress);
+    current.swap(next);
+  }
+  result.Positions = current;
+  return result;
+}
 } // namespace dmls

@@ -1,0 +1,205 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "BenchmarkCases.h"
+
+#include "dmlsParallel.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+namespace dmlsbench
+{
+using dmls::operator+;
+using dmls::operator-;
+using dmls::operator*;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Triangle = Kernel::Triangle_3;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, std::vector<Triangle>::const_iterator>;
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+struct TrueSurface
+{
+  std::vector<Triangle> Triangles;
+  std::vector<double> CumulativeArea;
+  std::unique_ptr<Tree> AabbTree;
+  dmls::Vec3 Low, High;
+};
+
+GroundTruth::GroundTruth(const std::string& offPath)
+  : Surface(new TrueSurface)
+{
+  std::vector<Kernel::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  if (!CGAL::IO::read_polygon_soup(offPath, points, polygons) || polygons.empty())
+  {
+    throw std::runtime_error("cannot read mesh " + offPath);
+  }
+  for (const auto& polygon : polygons)
+  {
+    for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+    {
+      Triangle t(points[polygon[0]], points[polygon[k]], points[polygon[k + 1]]);
+      if (!t.is_degenerate())
+      {
+        this->Surface->Triangles.push_back(t);
+      }
+    }
+  }
+  double total = 0.0;
+  for (const auto& t : this->Surface->Triangles)
+  {
+    total += std::sqrt(t.squared_area());
+    this->Surface->CumulativeArea.push_back(total);
+  }
+  const auto box = CGAL::bbox_3(points.begin(), points.end());
+  this->Surface->Low = { box.xmin(), box.ymin(), box.zmin() };
+  this->Surface->High = { box.xmax(), box.ymax(), box.zmax() };
+  this->Surface->AabbTree.reset(
+    new Tree(this->Surface->Triangles.begin(), this->Surface->Triangles.end()));
+  this->Surface->AabbTree->accelerate_distance_queries();
+}
+
+GroundTruth::~GroundTruth() = default;
+
+double GroundTruth::Diagonal() const
+{
+  return dmls::Distance(this->Surface->Low, this->Surface->High);
+}
+
+namespace
+{
+// A uniform point on the mesh and the unit normal of its triangle.
+void SamplePoint(const TrueSurface& s, std::mt19937_64& random, dmls::Vec3& point, dmls::Vec3& normal)
+{
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double pick = unit(random) * s.CumulativeArea.back();
+  const std::size_t t =
+    std::lower_bound(s.CumulativeArea.begin(), s.CumulativeArea.end(), pick) - s.CumulativeArea.begin();
+  const Triangle& tri = s.Triangles[std::min(t, s.Triangles.size() - 1)];
+  double a = unit(random), b = unit(random);
+  if (a + b > 1.0)
+  {
+    a = 1.0 - a;
+    b = 1.0 - b;
+  }
+  const auto p = tri[0] + a * (tri[1] - tri[0]) + b * (tri[2] - tri[0]);
+  point = { p.x(), p.y(), p.z() };
+  const auto n = CGAL::cross_product(tri[1] - tri[0], tri[2] - tri[0]);
+  const double length = std::sqrt(n.squared_length());
+  normal = { n.x() / length, n.y() / length, n.z() / length };
+}
+} // namespace
+
+std::vector<dmls::Vec3> GroundTruth::Sample(std::size_t count, std::uint64_t seed) const
+{
+  std::mt19937_64 random(seed);
+  std::vector<dmls::Vec3> points(count);
+  dmls::Vec3 normal;
+  for (auto& p : points)
+  {
+    SamplePoint(*this->Surface, random, p, normal);
+  }
+  return points;
+}
+
+NoisyCase GroundTruth::Make(const CaseSpec& spec) const
+{
+  NoisyCase result;
+  result.Diagonal = this->Diagonal();
+  result.Sigma = spec.NoiseFraction * result.Diagonal;
+  std::mt19937_64 random(spec.Seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  dmls::Vec3 p, n;
+  for (std::size_t i = 0; i < spec.Samples; ++i)
+  {
+    SamplePoint(*this->Surface, random, p, n);
+    result.Points.push_back({ p[0] + result.Sigma * gauss(random), p[1] + result.Sigma * gauss(random),
+      p[2] + result.Sigma * gauss(random) });
+    result.Kind.push_back(0);
+  }
+  // Uniform outliers in the bounding box enlarged by 10 %.
+  const dmls::Vec3 extent = this->Surface->High - this->Surface->Low;
+  const std::size_t uniform = static_cast<std::size_t>(spec.UniformOutliers * spec.Samples);
+  for (std::size_t i = 0; i < uniform; ++i)
+  {
+    dmls::Vec3 q;
+    for (int a = 0; a < 3; ++a)
+    {
+      q[a] = this->Surface->Low[a] - 0.05 * extent[a] + 1.1 * extent[a] * unit(random);
+    }
+    result.Points.push_back(q);
+    result.Kind.push_back(1);
+  }
+  // Clustered outliers: surface points of one region pushed 5-10 sigma along the normal
+  // (the paper's Fig. 8 perturbs the bottom of a model like this).
+  const std::size_t clustered = static_cast<std::size_t>(spec.ClusteredOutliers * spec.Samples);
+  if (clustered > 0)
+  {
+    dmls::Vec3 center, centerNormal;
+    SamplePoint(*this->Surface, random, center, centerNormal);
+    const double regionRadius = 0.08 * result.Diagonal;
+    std::size_t made = 0, tries = 0;
+    while (made < clustered && tries < 1000 * clustered)
+    {
+      ++tries;
+      SamplePoint(*this->Surface, random, p, n);
+      if (dmls::Distance(p, center) > regionRadius)
+      {
+        continue;
+      }
+      const double offset = (5.0 + 5.0 * unit(random)) * result.Sigma;
+      result.Points.push_back(p + offset * n);
+      result.Kind.push_back(2);
+      ++made;
+    }
+  }
+  return result;
+}
+
+std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points, int threads) const
+{
+  std::vector<double> distances(points.size(), 0.0);
+  const Tree& tree = *this->Surface->AabbTree;
+  dmls::ParallelFor(
+    points.size(), threads,
+    [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const Kernel::Point_3 q(points[i][0], points[i][1], points[i][2]);
+        distances[i] = std::sqrt(tree.squared_distance(q));
+      }
+    },
+    {});
+  return distances;
+}
+
+ErrorStats Summarize(std::vector<double> distances)
+{
+  ErrorStats stats;
+  if (distances.empty())
+  {
+    return stats;
+  }
+  double sum = 0.0, sum2 = 0.0;
+  for (double d : distances)
+  {
+    sum += d;
+    sum2 += d * d;
+  }
+  stats.Mean = sum / distances.size();
+  stats.Rms = std::sqrt(sum2 / distances.size());
+  std::sort(distances.begin(), distances.end());
+  stats.P99 = distances[std::min(distances.size() - 1, static_cast<std::size_t>(0.99 * distances.size()))];
+  stats.Max = distances.back();
+  return stats;
+}
+} // namespace dmlsbench

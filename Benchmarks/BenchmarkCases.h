@@ -1,0 +1,65 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+/**
+ * Ground-truth cases for the accuracy benchmark and tests: points sampled on a
+ * closed triangle mesh, Gaussian noise, uniform and clustered outliers, and the
+ * distance of any point to the true surface.
+ */
+#ifndef BenchmarkCases_h
+#define BenchmarkCases_h
+
+#include "dmlsTypes.h"
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace dmlsbench
+{
+struct TrueSurface;
+
+struct NoisyCase
+{
+  std::vector<dmls::Vec3> Points;
+  /** 0 = inlier, 1 = uniform outlier, 2 = clustered outlier. */
+  std::vector<std::uint8_t> Kind;
+  double Diagonal = 1.0;
+  double Sigma = 0.0;
+};
+
+struct CaseSpec
+{
+  std::size_t Samples = 20000;
+  double NoiseFraction = 0.005;    // sigma / bounding-box diagonal
+  double UniformOutliers = 0.0;    // share of the sample count
+  double ClusteredOutliers = 0.0;  // share of the sample count
+  std::uint64_t Seed = 1;
+};
+
+class GroundTruth
+{
+public:
+  /** Reads an OFF mesh; throws std::runtime_error on failure. */
+  explicit GroundTruth(const std::string& offPath);
+  ~GroundTruth();
+
+  NoisyCase Make(const CaseSpec& spec) const;
+  /** Unsigned distance to the mesh for each point. */
+  std::vector<double> Distances(const std::vector<dmls::Vec3>& points, int threads = 0) const;
+  /** Area-uniform samples of the true surface (for coverage). */
+  std::vector<dmls::Vec3> Sample(std::size_t count, std::uint64_t seed) const;
+  double Diagonal() const;
+
+private:
+  std::unique_ptr<TrueSurface> Surface;
+};
+
+struct ErrorStats
+{
+  double Rms = 0, Mean = 0, P99 = 0, Max = 0;
+};
+ErrorStats Summarize(std::vector<double> distances);
+} // namespace dmlsbench
+
+#endif
