@@ -121,9 +121,10 @@ install(FILES "${CMAKE_BINARY_DIR}/DelaunayMLSConfig.cmake"
   "${CMAKE_BINARY_DIR}/DelaunayMLSConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/DelaunayMLS")
 
+# The benchmark's ground-truth cases are shared with the accuracy tests.
+if (DELAUNAYMLS_BUILD_BENCHMARKS OR BUILD_TESTING)
+  add_subdirectory(Benchmarks)
+endif ()
 if (BUILD_TESTING)
   add_subdirectory(Testing)
-endif ()
-if (DELAUNAYMLS_BUILD_BENCHMARKS)
-  add_subdirectory(Benchmarks)
 endif ()

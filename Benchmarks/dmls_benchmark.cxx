@@ -58,6 +58,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
     { "keep", [](auto& q, double x) { q.Mls.Keep = static_cast<dmls::KeepRule>(x != 0); } },
     { "degree", [](auto& q, double x) { q.Mls.PolynomialDegree = static_cast<int>(x); } },
     { "passes", [](auto& q, double x) { q.Mls.Passes = static_cast<int>(x); } },
+    { "spreadscale", [](auto& q, double x) { q.Mls.SpreadScale = x; } },
     { "clamp", [](auto& q, double x) { q.Mls.RadiusClamp = x; } },
     { "residual", [](auto& q, double x) { q.Mls.ResidualThreshold = x; } },
   };

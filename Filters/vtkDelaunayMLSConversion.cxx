@@ -115,7 +115,9 @@ void BuildClassifiedPoints(vtkPointSet* input, const dmls::PreparedCloud& cloud,
     if (cloud.InputToUnique[i] >= 0)
     {
       ids.push_back(static_cast<vtkIdType>(i));
-      positions.push_back(cloud.ToInputFrame(cloud.Points[cloud.InputToUnique[i]]));
+      dmls::Vec3 p;
+      input->GetPoint(static_cast<vtkIdType>(i), p.data());
+      positions.push_back(p);
       unique.push_back(cloud.InputToUnique[i]);
     }
   }
@@ -160,10 +162,10 @@ void BuildBalls(const dmls::PreparedCloud& cloud, const dmls::Classification& ba
 }
 
 void BuildSurface(vtkPointSet* input, const dmls::PreparedCloud& cloud,
-  const std::vector<dmls::Vec3>& localPositions,
+  const std::vector<dmls::Vec3>* localPositions,
   const std::vector<std::array<std::uint32_t, 3>>& triangles, vtkPolyData* output)
 {
-  std::vector<vtkIdType> compact(localPositions.size(), -1);
+  std::vector<vtkIdType> compact(cloud.Points.size(), -1);
   std::vector<vtkIdType> ids;
   std::vector<dmls::Vec3> positions;
   for (const auto& t : triangles)
@@ -174,7 +176,16 @@ void BuildSurface(vtkPointSet* input, const dmls::PreparedCloud& cloud,
       {
         compact[v] = static_cast<vtkIdType>(ids.size());
         ids.push_back(static_cast<vtkIdType>(cloud.UniqueToInput[v]));
-        positions.push_back(cloud.ToInputFrame(localPositions[v]));
+        dmls::Vec3 p;
+        if (localPositions)
+        {
+          p = cloud.ToInputFrame((*localPositions)[v]);
+        }
+        else
+        {
+          input->GetPoint(ids.back(), p.data());
+        }
+        positions.push_back(p);
       }
     }
   }

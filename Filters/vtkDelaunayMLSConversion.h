@@ -47,10 +47,11 @@ void BuildBalls(const dmls::PreparedCloud& cloud, const dmls::Classification& ba
 
 /**
  * A triangle surface over unique points: the used vertices only, input point
- * data and vtkOriginalPointIds of their representatives; positions in the input frame.
+ * data and vtkOriginalPointIds of their representatives. Vertices are placed at
+ * `localPositions` (local frame), or at their exact input coordinates when it is null.
  */
 void BuildSurface(vtkPointSet* input, const dmls::PreparedCloud& cloud,
-  const std::vector<dmls::Vec3>& localPositions,
+  const std::vector<dmls::Vec3>* localPositions,
   const std::vector<std::array<std::uint32_t, 3>>& triangles, vtkPolyData* output);
 
 /**

@@ -109,9 +109,9 @@ int vtkDelaunayMLSSmoothing::RequestData(
     input, result.Cloud, result.Smoothed, this->DropOutliers, smoothed, outliers);
   this->NumberOfOutliers = outliers->GetNumberOfPoints();
   conversion::BuildSurface(
-    input, result.Cloud, result.Cloud.Points, result.Surface.Triangles, preliminary);
+    input, result.Cloud, nullptr, result.Surface.Triangles, preliminary);
   conversion::BuildSurface(
-    input, result.Cloud, result.Smoothed.Positions, result.Surface.Triangles, smoothedSurface);
+    input, result.Cloud, &result.Smoothed.Positions, result.Surface.Triangles, smoothedSurface);
   if (this->GenerateBalls)
   {
     conversion::BuildBalls(result.Cloud, result.Balls, balls);
@@ -133,7 +133,7 @@ int vtkDelaunayMLSSmoothing::RequestData(
         kept, parameters.Cocone, conversion::Progress(this, finalShare, 0.99));
       conversion::Warn(this, surface.Warnings);
       conversion::BuildSurface(
-        input, result.Cloud, result.Smoothed.Positions, surface.Triangles, finalSurface);
+        input, result.Cloud, &result.Smoothed.Positions, surface.Triangles, finalSurface);
     }
     catch (const dmls::AbortedError&)
     {

@@ -89,7 +89,7 @@ int vtkDelaunayPreliminarySurface::RequestData(
     const dmls::TriangleSurface surface = dmls::ReconstructCoconeSurface(
       cloud.Points, sample, parameters, conversion::Progress(this, 0.5, 0.98));
     conversion::Warn(this, surface.Warnings);
-    conversion::BuildSurface(input, cloud, cloud.Points, surface.Triangles, output);
+    conversion::BuildSurface(input, cloud, nullptr, surface.Triangles, output);
   }
   catch (const dmls::InvalidParameterError& error)
   {

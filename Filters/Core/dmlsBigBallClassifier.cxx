@@ -166,23 +166,15 @@ Classification ClassifyBigBalls(
   // Finite ball of cell `c` against the half-space beyond its hull facet opposite vertex i.
   auto deepWithInfinity = [&](std::size_t c, int i) {
     const auto& cell = cells[c];
-    const Vec3 apex = cgal::ToVec(cell->vertex(i)->point());
-    const Vec3 f0 = cgal::ToVec(cell->vertex((i + 1) % 4)->point());
-    const Vec3 f1 = cgal::ToVec(cell->vertex((i + 2) % 4)->point());
-    const Vec3 f2 = cgal::ToVec(cell->vertex((i + 3) % 4)->point());
-    Vec3 normal = Cross(f1 - f0, f2 - f0);
-    const double length = Norm(normal);
-    if (!(length > 0.0))
+    const Vec3 normal = cgal::FacetNormalAwayFrom(cell, i);
+    if (Norm(normal) == 0.0)
     {
       return false;
     }
-    normal = (1.0 / length) * normal;
-    if (Dot(normal, apex - f0) > 0.0)
-    {
-      normal = -1.0 * normal;
-    }
-    const Vec3 facetCenter = cgal::ToVec(CGAL::circumcenter(cell->vertex((i + 1) % 4)->point(),
-      cell->vertex((i + 2) % 4)->point(), cell->vertex((i + 3) % 4)->point()));
+    const auto f = cgal::SortedFacet(cell, i);
+    const Vec3 facetCenter =
+      cgal::ToVec(CGAL::circumcenter(f[0]->point(), f[1]->point(), f[2]->point()));
+    const Vec3 f0 = cgal::ToVec(f[0]->point());
     if (Dot(centers[c] - facetCenter, normal) <= 0.0)
     {
       return false; // the ball does not bulge out of the hull
@@ -274,7 +266,10 @@ Classification ClassifyBigBalls(
         const double length = Norm(toCenter);
         if (length > 0.0)
         {
-          result.InsideDirection[v] = result.InsideDirection[v] + (sign / length) * toCenter;
+          // Weighted by the radius: the large (polar-like) balls are the reliable
+          // witnesses of a side; small mislabelled ones near the surface are not.
+          result.InsideDirection[v] =
+            result.InsideDirection[v] + (sign * ball.Radius * ball.Radius / length) * toCenter;
         }
         PointLabel& label = result.Labels[v];
         if (ball.Label == BallLabel::Inner)

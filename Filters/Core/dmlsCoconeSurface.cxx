@@ -29,20 +29,6 @@ Vec3 Normalized(const Vec3& v)
   return length > 0.0 ? (1.0 / length) * v : Vec3{ 0.0, 0.0, 0.0 };
 }
 
-// Unit normal of the facet of `cell` opposite vertex i, pointing away from that vertex.
-Vec3 FacetNormalAwayFrom(const cgal::Delaunay::Cell_handle& cell, int i)
-{
-  const Vec3 apex = cgal::ToVec(cell->vertex(i)->point());
-  const Vec3 a = cgal::ToVec(cell->vertex((i + 1) % 4)->point());
-  const Vec3 b = cgal::ToVec(cell->vertex((i + 2) % 4)->point());
-  const Vec3 c = cgal::ToVec(cell->vertex((i + 3) % 4)->point());
-  Vec3 n = Normalized(Cross(b - a, c - a));
-  if (Dot(n, apex - a) > 0.0)
-  {
-    n = -1.0 * n;
-  }
-  return n;
-}
 } // namespace
 
 void CoconeParameters::Validate() const
@@ -133,54 +119,63 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   // Pole vectors: towards the farthest Voronoi vertex, or along the mean outward
   // normal of the incident hull facets when the Voronoi cell is unbounded.
   std::vector<Vec3> pole(samplePoints.size(), Vec3{ 0.0, 0.0, 0.0 });
-  std::vector<cgal::Delaunay::Vertex_handle> vertices(samplePoints.size());
-  for (auto v = triangulation.finite_vertices_begin(); v != triangulation.finite_vertices_end(); ++v)
+  // One sequential pass over the cells: CGAL's incident_cells marks cells while
+  // it walks, so it must not run on several threads at once.
+  std::vector<double> farthest(samplePoints.size(), -1.0);
+  std::vector<std::uint8_t> onHull(samplePoints.size(), 0);
+  std::vector<std::vector<std::pair<std::array<std::uint32_t, 3>, Vec3>>> hullNormals(
+    samplePoints.size());
+  for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end(); ++cell)
   {
-    vertices[v->info()] = v;
-  }
-  ParallelFor(
-    vertices.size(), parameters.Threads,
-    [&](std::size_t begin, std::size_t end) {
-      std::vector<cgal::Delaunay::Cell_handle> incident;
-      for (std::size_t s = begin; s < end; ++s)
+    if (triangulation.is_infinite(cell))
+    {
+      const int infiniteIndex = cell->index(triangulation.infinite_vertex());
+      const auto finite = cell->neighbor(infiniteIndex);
+      const int facet = finite->index(cell);
+      const auto f = cgal::SortedFacet(finite, facet);
+      const Vec3 normal = cgal::FacetNormalAwayFrom(finite, facet);
+      for (const auto& v : f)
       {
-        if (vertices[s] == cgal::Delaunay::Vertex_handle())
-        {
-          continue;
-        }
-        incident.clear();
-        triangulation.incident_cells(vertices[s], std::back_inserter(incident));
-        const Vec3& p = samplePoints[s];
-        Vec3 hullNormal{ 0.0, 0.0, 0.0 };
-        bool onHull = false;
-        double farthest = -1.0;
-        Vec3 direction{ 0.0, 0.0, 0.0 };
-        for (const auto& cell : incident)
-        {
-          if (triangulation.is_infinite(cell))
-          {
-            onHull = true;
-            const int infiniteIndex = cell->index(triangulation.infinite_vertex());
-            const auto finite = cell->neighbor(infiniteIndex);
-            hullNormal = hullNormal + FacetNormalAwayFrom(finite, finite->index(cell));
-            continue;
-          }
-          const std::int64_t c = cell->info();
-          if (!usable[c])
-          {
-            continue;
-          }
-          const double d2 = SquaredDistance(centers[c], p);
-          if (d2 > farthest)
-          {
-            farthest = d2;
-            direction = centers[c] - p;
-          }
-        }
-        pole[s] = Normalized(onHull ? hullNormal : direction);
+        onHull[v->info()] = 1;
+        hullNormals[v->info()].push_back({ { f[0]->info(), f[1]->info(), f[2]->info() }, normal });
       }
-    },
-    {});
+    }
+  }
+  // Finite cells in their canonical order: a tie goes to the smaller cell number.
+  for (std::size_t c = 0; c < cells.size(); ++c)
+  {
+    if (!usable[c])
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t v = cells[c]->vertex(k)->info();
+      const double d2 = SquaredDistance(centers[c], samplePoints[v]);
+      if (d2 > farthest[v])
+      {
+        farthest[v] = d2;
+        pole[v] = centers[c] - samplePoints[v];
+      }
+    }
+  }
+  for (std::size_t v = 0; v < samplePoints.size(); ++v)
+  {
+    if (onHull[v])
+    {
+      // Summed in vertex-id order so the pole does not depend on CGAL's order.
+      auto& normals = hullNormals[v];
+      std::sort(normals.begin(), normals.end(),
+        [](const auto& x, const auto& y) { return x.first < y.first; });
+      Vec3 sum{ 0.0, 0.0, 0.0 };
+      for (const auto& normal : normals)
+      {
+        sum = sum + normal.second;
+      }
+      pole[v] = sum;
+    }
+    pole[v] = Normalized(pole[v]);
+  }
   Report(progress, 0.7);
 
   // Candidate triangles: the dual Voronoi edge meets the cocone of every vertex.
@@ -221,7 +216,7 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     {
       continue;
     }
-    const Vec3 end = ray ? FacetNormalAwayFrom(cell, index) : centers[other->info()];
+    const Vec3 end = ray ? cgal::FacetNormalAwayFrom(cell, index) : centers[other->info()];
     std::array<std::uint32_t, 3> triangle;
     bool keep = true;
     for (int k = 0; k < 3 && keep; ++k)

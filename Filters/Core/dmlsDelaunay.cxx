@@ -54,12 +54,39 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation)
   return cells;
 }
 
+std::array<Delaunay::Vertex_handle, 3> SortedFacet(const Delaunay::Cell_handle& cell, int i)
+{
+  std::array<Delaunay::Vertex_handle, 3> f{ cell->vertex((i + 1) % 4), cell->vertex((i + 2) % 4),
+    cell->vertex((i + 3) % 4) };
+  std::sort(f.begin(), f.end(), [](const auto& x, const auto& y) { return x->info() < y->info(); });
+  return f;
+}
+
+Vec3 FacetNormalAwayFrom(const Delaunay::Cell_handle& cell, int i)
+{
+  const auto f = SortedFacet(cell, i);
+  const Vec3 a = ToVec(f[0]->point()), b = ToVec(f[1]->point()), c = ToVec(f[2]->point());
+  Vec3 n = Cross(b - a, c - a);
+  const double length = Norm(n);
+  if (!(length > 0.0))
+  {
+    return { 0.0, 0.0, 0.0 };
+  }
+  n = (1.0 / length) * n;
+  return Dot(n, ToVec(cell->vertex(i)->point()) - a) > 0.0 ? -1.0 * n : n;
+}
+
 bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double& radius)
 {
-  const Point& a = cell->vertex(0)->point();
-  const Point& b = cell->vertex(1)->point();
-  const Point& c = cell->vertex(2)->point();
-  const Point& d = cell->vertex(3)->point();
+  // Vertices in index order: the same cell gives bit-identical centres whatever
+  // the order CGAL stores its vertices in (which depends on insertion order).
+  std::array<Delaunay::Vertex_handle, 4> sorted{ cell->vertex(0), cell->vertex(1), cell->vertex(2),
+    cell->vertex(3) };
+  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x->info() < y->info(); });
+  const Point& a = sorted[0]->point();
+  const Point& b = sorted[1]->point();
+  const Point& c = sorted[2]->point();
+  const Point& d = sorted[3]->point();
   const Vec3 u = ToVec(b) - ToVec(a), v = ToVec(c) - ToVec(a), w = ToVec(d) - ToVec(a);
   const double longest = std::sqrt(std::max({ Dot(u, u), Dot(v, v), Dot(w, w),
     SquaredDistance(ToVec(b), ToVec(c)), SquaredDistance(ToVec(b), ToVec(d)),

@@ -14,6 +14,7 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -39,6 +40,12 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation);
  * is nearly flat. Returns false when no usable centre exists.
  */
 bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double& radius);
+
+/** The vertices of the facet of `cell` opposite vertex i, in index order. */
+std::array<Delaunay::Vertex_handle, 3> SortedFacet(const Delaunay::Cell_handle& cell, int i);
+
+/** Unit normal of the facet of `cell` opposite vertex i, pointing away from that vertex. */
+Vec3 FacetNormalAwayFrom(const Delaunay::Cell_handle& cell, int i);
 
 inline Vec3 ToVec(const Point& p)
 {

@@ -167,6 +167,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("RadiusClamp must be 0 (off) or a finite number >= 1");
   }
+  if (!(this->SpreadScale >= 0.25 && this->SpreadScale <= 10.0))
+  {
+    throw InvalidParameterError("SpreadScale must lie in [0.25, 10]");
+  }
   if (!(this->ResidualThreshold >= 0.0) || !std::isfinite(this->ResidualThreshold))
   {
     throw InvalidParameterError("ResidualThreshold must be a finite number >= 0");
@@ -317,7 +321,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         }
         const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
         const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
-        keptTree.WithinRadius(center, result.SpreadRadius[s], hits);
+        keptTree.WithinRadius(center, parameters.SpreadScale * result.SpreadRadius[s], hits);
         spread.reserve(hits.size());
         for (KdTree::Index h : hits)
         {
@@ -416,6 +420,34 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     {
       result.Normals[i] = -1.0 * result.Normals[i];
     }
+  }
+  // Orientation consensus: each normal takes the side most of its spread agrees
+  // on, which repairs scattered sides left wrong by the inside/outside labels.
+  if (!insideDirection.empty())
+  {
+    std::vector<Vec3> oriented = result.Normals;
+    for (int round = 0; round < 3; ++round)
+    {
+      std::vector<Vec3> next = oriented;
+      for (std::size_t k = 0; k < keptIndices.size(); ++k)
+      {
+        const std::uint32_t i = keptIndices[k];
+        double vote = 0.0;
+        for (std::uint32_t j : spreads[k])
+        {
+          if (j != i && result.Kept[j])
+          {
+            vote += Dot(oriented[i], oriented[j]);
+          }
+        }
+        if (vote < 0.0)
+        {
+          next[i] = -1.0 * oriented[i];
+        }
+      }
+      oriented.swap(next);
+    }
+    result.Normals = oriented;
   }
   if (progress && !progress(1.0))
   {

@@ -51,6 +51,11 @@ struct MlsParameters
   int Passes = 2;
   int MinimumPointsQuadratic = 6;
   int MinimumPointsPlane = 3;
+  /**
+   * Multiply the spread radius by this factor when collecting ball spreads
+   * (1 = the Delaunay radius itself). The outlier test always uses the radius itself.
+   */
+  double SpreadScale = 1.0;
   /** Clamp every spread radius to this multiple of the median (0 = off). */
   double RadiusClamp = 0.0;
   /**

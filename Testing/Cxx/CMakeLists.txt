@@ -1,1 +1,15 @@
+# SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
 # SPDX-License-Identifier: GPL-3.0-or-later
+# Tests of the algorithm layer alone (no VTK).
+add_executable(TestCoreAccuracy TestCoreAccuracy.cxx)
+target_link_libraries(TestCoreAccuracy PRIVATE DelaunayMLSBenchmarkCases)
+add_test(NAME core.accuracy COMMAND TestCoreAccuracy "${DELAUNAYMLS_TEST_DATA}/meshes")
+
+# Tests of the VTK filters.
+foreach (_dmls_test TestFilters TestDegenerateInputs)
+  add_executable(${_dmls_test} ${_dmls_test}.cxx)
+  target_link_libraries(${_dmls_test} PRIVATE DelaunayMLS::DelaunayMLS VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel)
+endforeach ()
+add_test(NAME vtk.filters COMMAND TestFilters)
+add_test(NAME vtk.degenerate_inputs COMMAND TestDegenerateInputs)

@@ -1,0 +1,142 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Accuracy of the whole method on real closed models (distance to the true
+// mesh), against a k-NN MLS with the same fitting code, and determinism
+// across thread counts. Tolerances are the measured levels plus a margin.
+#include "BenchmarkCases.h"
+
+#include "dmlsPipeline.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace
+{
+int failures = 0;
+
+void Check(bool condition, const std::string& what, double value, double limit)
+{
+  std::printf("%-60s %10.4f (limit %.4f) %s\n", what.c_str(), value, limit, condition ? "ok" : "FAILED");
+  if (!condition)
+  {
+    ++failures;
+  }
+}
+
+struct Measure
+{
+  double Ratio = 0, UniformSurviving = 0, ClusteredSurviving = 0, TrueLost = 0;
+};
+
+Measure Evaluate(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase& c,
+  const std::vector<dmls::Vec3>& output, const std::vector<std::uint8_t>& kind)
+{
+  std::vector<dmls::Vec3> inliers;
+  std::size_t injectedUniform = 0, injectedClustered = 0;
+  for (std::size_t i = 0; i < c.Points.size(); ++i)
+  {
+    if (c.Kind[i] == 0)
+      inliers.push_back(c.Points[i]);
+    injectedUniform += c.Kind[i] == 1;
+    injectedClustered += c.Kind[i] == 2;
+  }
+  std::size_t leftUniform = 0, leftClustered = 0, keptInliers = 0;
+  for (auto k : kind)
+  {
+    leftUniform += k == 1;
+    leftClustered += k == 2;
+    keptInliers += k == 0;
+  }
+  Measure m;
+  m.Ratio = dmlsbench::Summarize(truth.Distances(output)).Rms /
+    dmlsbench::Summarize(truth.Distances(inliers)).Rms;
+  m.UniformSurviving = injectedUniform ? double(leftUniform) / injectedUniform : 0.0;
+  m.ClusteredSurviving = injectedClustered ? double(leftClustered) / injectedClustered : 0.0;
+  m.TrueLost = 1.0 - double(keptInliers) / inliers.size();
+  return m;
+}
+
+Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase& c,
+  int threads, std::vector<dmls::Vec3>* positions = nullptr)
+{
+  std::vector<double> xyz;
+  for (const auto& p : c.Points)
+    xyz.insert(xyz.end(), p.begin(), p.end());
+  dmls::PipelineParameters parameters;
+  parameters.Classifier.Threads = parameters.Cocone.Threads = parameters.Mls.Threads = threads;
+  const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), c.Points.size(), parameters);
+  std::vector<dmls::Vec3> output;
+  std::vector<std::uint8_t> kind;
+  for (std::size_t i = 0; i < c.Points.size(); ++i)
+  {
+    const auto u = r.Cloud.InputToUnique[i];
+    if (u >= 0 && r.Smoothed.Kept[u])
+    {
+      output.push_back(r.Cloud.ToInputFrame(r.Smoothed.Positions[u]));
+      kind.push_back(c.Kind[i]);
+    }
+  }
+  if (positions)
+    *positions = output;
+  return Evaluate(truth, c, output, kind);
+}
+
+double KnnRatio(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase& c, int k)
+{
+  std::vector<double> xyz;
+  for (const auto& p : c.Points)
+    xyz.insert(xyz.end(), p.begin(), p.end());
+  const dmls::PreparedCloud cloud = dmls::PrepareCloud(xyz.data(), c.Points.size());
+  dmls::MlsParameters parameters;
+  parameters.Passes = 1;
+  const dmls::MlsResult r = dmls::SmoothWithNearestNeighbors(cloud.Points, k, parameters);
+  std::vector<dmls::Vec3> output;
+  for (std::size_t i = 0; i < c.Points.size(); ++i)
+    output.push_back(cloud.ToInputFrame(r.Positions[cloud.InputToUnique[i]]));
+  return Evaluate(truth, c, output, c.Kind).Ratio;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: TestCoreAccuracy MESHDIR\n");
+    return 2;
+  }
+  const std::string folder = argv[1];
+  for (const std::string model : { "triceratops", "bunny00" })
+  {
+    const dmlsbench::GroundTruth truth(folder + "/" + model + ".off");
+    dmlsbench::CaseSpec spec;
+    spec.Samples = 15000;
+    spec.NoiseFraction = 0.005;
+    spec.Seed = 3;
+    const dmlsbench::NoisyCase clean = truth.Make(spec);
+    std::vector<dmls::Vec3> oneThread, twoThreads;
+    const Measure m = RunDelaunayMLS(truth, clean, 1, &oneThread);
+    RunDelaunayMLS(truth, clean, 2, &twoThreads);
+    // Measured at 15K points: 0.49-0.50 on both models; k-NN MLS at its best k (40): 0.43.
+    Check(m.Ratio <= 0.55, model + ": noise only, RMS ratio", m.Ratio, 0.55);
+    Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
+    double bestKnn = 1e9;
+    for (int k : { 10, 20, 40 })
+      bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
+    // A known loss on noise alone at this density (see Benchmarks/README.md): within 1.25x.
+    Check(m.Ratio < 1.25 * bestKnn, model + ": ratio within 1.25x of the best k-NN MLS (k=10,20,40)",
+      m.Ratio, 1.25 * bestKnn);
+    Check(oneThread == twoThreads, model + ": 1 and 2 threads give identical output", oneThread == twoThreads, 1);
+
+    spec.UniformOutliers = 0.02;
+    const dmlsbench::NoisyCase outliers = truth.Make(spec);
+    const Measure o = RunDelaunayMLS(truth, outliers, 0);
+    // Measured (20K points): ratio 0.47, 20-28 % of uniform outliers survive (projected onto
+    // the surface), 0.1 % of true points lost.
+    Check(o.Ratio <= 0.6, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.6);
+    Check(o.UniformSurviving <= 0.4, model + ": 2 % uniform outliers, surviving", o.UniformSurviving, 0.4);
+    Check(o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
+  }
+  std::printf("%d failed\n", failures);
+  return failures == 0 ? 0 : 1;
+}

@@ -1,0 +1,254 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The VTK filters on a noisy sphere with outliers: accuracy against the true
+// sphere, bookkeeping of every input point, point-data pass-through, the
+// three-stage pipeline matching the all-in-one filter, invalid parameters,
+// progress and abort.
+#include "vtkDelaunayBigBallClassifier.h"
+#include "vtkDelaunayKernelMLS.h"
+#include "vtkDelaunayMLSSmoothing.h"
+#include "vtkDelaunayPreliminarySurface.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <set>
+#include <string>
+
+namespace
+{
+int failures = 0;
+void Check(bool ok, const std::string& what)
+{
+  std::printf("%-70s %s\n", what.c_str(), ok ? "ok" : "FAILED");
+  failures += ok ? 0 : 1;
+}
+
+// Unit sphere, Gaussian noise sigma, then `outliers` uniform points in [-1.5, 1.5]^3.
+// Point data: an RGB colour (red for outliers) to check pass-through.
+vtkNew<vtkPolyData> NoisySphere(int count, double sigma, int outliers, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> box(-1.5, 1.5);
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkUnsignedCharArray> colors;
+  colors->SetName("Colors");
+  colors->SetNumberOfComponents(3);
+  for (int i = 0; i < count + outliers; ++i)
+  {
+    double p[3];
+    if (i < count)
+    {
+      double n = 0.0;
+      for (double& c : p)
+      {
+        c = gauss(random);
+        n += c * c;
+      }
+      n = std::sqrt(n);
+      for (double& c : p)
+        c = c / n + sigma * gauss(random);
+      const unsigned char rgb[3] = { 0, 128, 255 };
+      colors->InsertNextTypedTuple(rgb);
+    }
+    else
+    {
+      do
+      {
+        for (double& c : p)
+          c = box(random);
+      } while (std::abs(std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0) < 0.1);
+      const unsigned char rgb[3] = { 255, 0, 0 };
+      colors->InsertNextTypedTuple(rgb);
+    }
+    points->InsertNextPoint(p);
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  cloud->GetPointData()->AddArray(colors);
+  return cloud;
+}
+
+double SphereRms(vtkPolyData* data)
+{
+  double sum = 0.0;
+  for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    data->GetPoint(i, p);
+    const double d = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0;
+    sum += d * d;
+  }
+  return std::sqrt(sum / std::max<vtkIdType>(1, data->GetNumberOfPoints()));
+}
+} // namespace
+
+int main()
+{
+  const double sigma = 0.01;
+  vtkNew<vtkPolyData> cloud = NoisySphere(8000, sigma, 160, 7);
+  const vtkIdType inputCount = cloud->GetNumberOfPoints();
+
+  vtkNew<vtkDelaunayMLSSmoothing> smoothing;
+  smoothing->SetInputData(cloud);
+  int progressEvents = 0;
+  double lastProgress = 0.0;
+  bool monotonic = true;
+  vtkNew<vtkCallbackCommand> progress;
+  struct ProgressState
+  {
+    int* Events;
+    double* Last;
+    bool* Monotonic;
+  } state{ &progressEvents, &lastProgress, &monotonic };
+  progress->SetClientData(&state);
+  progress->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
+    auto* s = static_cast<ProgressState*>(client);
+    const double value = *static_cast<double*>(call);
+    *s->Monotonic = *s->Monotonic && value >= *s->Last;
+    *s->Last = value;
+    ++*s->Events;
+  });
+  smoothing->AddObserver(vtkCommand::ProgressEvent, progress);
+  smoothing->Update();
+  vtkPolyData* smoothed = smoothing->GetOutput(0);
+  vtkPolyData* outliers = smoothing->GetOutput(2);
+
+  // Accuracy: measured RMS 0.0043 for noise sigma 0.01 (ratio 0.43).
+  const double rms = SphereRms(smoothed);
+  std::printf("sphere RMS %.5f (noise %.5f), kept %lld, outliers %lld\n", rms, sigma,
+    static_cast<long long>(smoothed->GetNumberOfPoints()),
+    static_cast<long long>(outliers->GetNumberOfPoints()));
+  Check(rms < 0.6 * sigma, "smoothed points are closer to the sphere than 0.6 sigma");
+  Check(progressEvents > 10 && monotonic && lastProgress == 1.0, "progress rises monotonically to 1");
+
+  // Every input point is either kept or an outlier, exactly once.
+  auto* keptIds = vtkIdTypeArray::SafeDownCast(smoothed->GetPointData()->GetArray("vtkOriginalPointIds"));
+  auto* outlierIds = vtkIdTypeArray::SafeDownCast(outliers->GetPointData()->GetArray("vtkOriginalPointIds"));
+  Check(keptIds && outlierIds, "both point ports carry vtkOriginalPointIds");
+  if (!keptIds || !outlierIds)
+    return 1;
+  std::set<vtkIdType> seen;
+  for (vtkIdType i = 0; i < keptIds->GetNumberOfValues(); ++i)
+    seen.insert(keptIds->GetValue(i));
+  for (vtkIdType i = 0; i < outlierIds->GetNumberOfValues(); ++i)
+    seen.insert(outlierIds->GetValue(i));
+  Check(static_cast<vtkIdType>(seen.size()) == inputCount &&
+      keptIds->GetNumberOfValues() + outlierIds->GetNumberOfValues() == inputCount,
+    "kept + outliers account for every input point once");
+  vtkIdType outliersKept = 0;
+  for (vtkIdType i = 0; i < keptIds->GetNumberOfValues(); ++i)
+    outliersKept += keptIds->GetValue(i) >= 8000;
+  Check(outliersKept <= 16, "at most 10 % of the far outliers survive (" + std::to_string(outliersKept) + ")");
+  vtkIdType inliersLost = 0;
+  for (vtkIdType i = 0; i < outlierIds->GetNumberOfValues(); ++i)
+    inliersLost += outlierIds->GetValue(i) < 8000;
+  Check(inliersLost <= 40, "at most 0.5 % of the true points are removed (" + std::to_string(inliersLost) + ")");
+
+  // Point data of kept points is the input's.
+  auto* colors = vtkUnsignedCharArray::SafeDownCast(smoothed->GetPointData()->GetArray("Colors"));
+  bool colorsMatch = colors != nullptr;
+  for (vtkIdType i = 0; colorsMatch && i < smoothed->GetNumberOfPoints(); ++i)
+  {
+    const vtkIdType id = keptIds->GetValue(i);
+    auto* input = vtkUnsignedCharArray::SafeDownCast(cloud->GetPointData()->GetArray("Colors"));
+    for (int c = 0; c < 3; ++c)
+      colorsMatch = colorsMatch && colors->GetTypedComponent(i, c) == input->GetTypedComponent(id, c);
+  }
+  Check(colorsMatch, "input colours are passed through for kept points");
+  for (const char* name : { "SpreadRadius", "SpreadSize", "FitDegree", "OnPreliminarySurface", "Normals" })
+    Check(smoothed->GetPointData()->GetArray(name) != nullptr, std::string("array ") + name);
+  Check(smoothed->GetNumberOfVerts() == smoothed->GetNumberOfPoints(), "one vertex cell per output point");
+
+  // Normals point outward on a clean sphere, where inside and outside are known.
+  // (With scattered outliers the inner/outer labels, hence the sides, are not reliable yet.)
+  {
+    vtkNew<vtkPolyData> clean = NoisySphere(8000, sigma, 0, 11);
+    vtkNew<vtkDelaunayMLSSmoothing> cleanSmoothing;
+    cleanSmoothing->SetInputData(clean);
+    cleanSmoothing->Update();
+    vtkPolyData* out = cleanSmoothing->GetOutput();
+    vtkDataArray* normals = out->GetPointData()->GetNormals();
+    vtkIdType outward = 0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
+    {
+      double p[3], n[3];
+      out->GetPoint(i, p);
+      normals->GetTuple(i, n);
+      outward += p[0] * n[0] + p[1] * n[1] + p[2] * n[2] > 0.0;
+    }
+    std::printf("outward normals: %lld of %lld\n", static_cast<long long>(outward),
+      static_cast<long long>(out->GetNumberOfPoints()));
+    Check(outward >= 0.97 * out->GetNumberOfPoints(), "at least 97 % of the normals point outward");
+  }
+
+  // The preliminary and smoothed surfaces share their connectivity.
+  vtkPolyData* preliminary = smoothing->GetOutput(3);
+  vtkPolyData* smoothedSurface = smoothing->GetOutput(1);
+  Check(preliminary->GetNumberOfPolys() > 8000 &&
+      preliminary->GetNumberOfPolys() == smoothedSurface->GetNumberOfPolys(),
+    "smoothed surface keeps the preliminary surface's triangles");
+  Check(SphereRms(smoothedSurface) < SphereRms(preliminary), "smoothing moves the surface towards the sphere");
+
+  // The three stages wired by hand give the all-in-one result.
+  vtkNew<vtkDelaunayBigBallClassifier> classifier;
+  classifier->SetInputData(cloud);
+  vtkNew<vtkDelaunayPreliminarySurface> surface;
+  surface->SetInputConnection(classifier->GetOutputPort(0));
+  vtkNew<vtkDelaunayKernelMLS> mls;
+  mls->SetInputConnection(0, classifier->GetOutputPort(0));
+  mls->SetSurfaceConnection(surface->GetOutputPort());
+  mls->Update();
+  vtkPolyData* staged = mls->GetOutput(0);
+  bool same = staged->GetNumberOfPoints() == smoothed->GetNumberOfPoints();
+  for (vtkIdType i = 0; same && i < staged->GetNumberOfPoints(); ++i)
+  {
+    double a[3], b[3];
+    staged->GetPoint(i, a);
+    smoothed->GetPoint(i, b);
+    same = std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]) < 1e-9;
+  }
+  Check(same, "classifier -> preliminary surface -> kernel MLS equals the all-in-one filter");
+  Check(classifier->GetOutput(1)->GetPointData()->GetArray("BallLabel") != nullptr &&
+      classifier->GetNumberOfInnerBalls() > 0,
+    "the classifier outputs labelled balls, some inner");
+
+  // Invalid parameters are errors, not clamps.
+  vtkNew<vtkDelaunayMLSSmoothing> invalid;
+  invalid->SetInputData(cloud);
+  invalid->SetRho(0.0);
+  vtkNew<vtkCallbackCommand> swallow; // keep the expected error off the console
+  swallow->SetCallback([](vtkObject*, unsigned long, void* client, void*) { ++*static_cast<int*>(client); });
+  int errors = 0;
+  swallow->SetClientData(&errors);
+  invalid->AddObserver(vtkCommand::ErrorEvent, swallow);
+  invalid->Update();
+  Check(errors == 1 && invalid->GetOutput()->GetNumberOfPoints() == 0, "Rho = 0 is reported as an error");
+
+  // Abort from a progress observer stops the run and leaves empty outputs.
+  vtkNew<vtkDelaunayMLSSmoothing> aborted;
+  aborted->SetInputData(cloud);
+  vtkNew<vtkCallbackCommand> abortAtHalf;
+  abortAtHalf->SetCallback([](vtkObject* caller, unsigned long, void*, void* call) {
+    if (*static_cast<double*>(call) > 0.3)
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+  });
+  aborted->AddObserver(vtkCommand::ProgressEvent, abortAtHalf);
+  aborted->AddObserver(vtkCommand::WarningEvent, swallow);
+  aborted->Update();
+  Check(aborted->GetOutput()->GetNumberOfPoints() == 0, "abort leaves an empty output");
+
+  std::printf("%d failed\n", failures);
+  return failures == 0 ? 0 : 1;
+}
