@@ -77,12 +77,15 @@ double GroundTruth::Diagonal() const
 namespace
 {
 // A uniform point on the mesh and the unit normal of its triangle.
-void SamplePoint(const TrueSurface& s, std::mt19937_64& random, dmls::Vec3& point, dmls::Vec3& normal)
+void SamplePoint(const TrueSurface& s,
+  std::mt19937_64& random,
+  dmls::Vec3& point,
+  dmls::Vec3& normal)
 {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double pick = unit(random) * s.CumulativeArea.back();
-  const std::size_t t =
-    std::lower_bound(s.CumulativeArea.begin(), s.CumulativeArea.end(), pick) - s.CumulativeArea.begin();
+  const std::size_t t = std::lower_bound(s.CumulativeArea.begin(), s.CumulativeArea.end(), pick) -
+    s.CumulativeArea.begin();
   const Triangle& tri = s.Triangles[std::min(t, s.Triangles.size() - 1)];
   double a = unit(random), b = unit(random);
   if (a + b > 1.0)
@@ -122,7 +125,8 @@ NoisyCase GroundTruth::Make(const CaseSpec& spec) const
   for (std::size_t i = 0; i < spec.Samples; ++i)
   {
     SamplePoint(*this->Surface, random, p, n);
-    result.Points.push_back({ p[0] + result.Sigma * gauss(random), p[1] + result.Sigma * gauss(random),
+    result.Points.push_back({ p[0] + result.Sigma * gauss(random),
+      p[1] + result.Sigma * gauss(random),
       p[2] + result.Sigma * gauss(random) });
     result.Kind.push_back(0);
   }
@@ -169,9 +173,10 @@ std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points
 {
   std::vector<double> distances(points.size(), 0.0);
   const Tree& tree = *this->Surface->AabbTree;
-  dmls::ParallelFor(
-    points.size(), threads,
-    [&](std::size_t begin, std::size_t end) {
+  dmls::ParallelFor(points.size(),
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
       for (std::size_t i = begin; i < end; ++i)
       {
         const Kernel::Point_3 q(points[i][0], points[i][1], points[i][2]);
@@ -198,7 +203,8 @@ ErrorStats Summarize(std::vector<double> distances)
   stats.Mean = sum / distances.size();
   stats.Rms = std::sqrt(sum2 / distances.size());
   std::sort(distances.begin(), distances.end());
-  stats.P99 = distances[std::min(distances.size() - 1, static_cast<std::size_t>(0.99 * distances.size()))];
+  stats.P99 =
+    distances[std::min(distances.size() - 1, static_cast<std::size_t>(0.99 * distances.size()))];
   stats.Max = distances.back();
   return stats;
 }

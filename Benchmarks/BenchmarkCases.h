@@ -31,9 +31,9 @@ struct NoisyCase
 struct CaseSpec
 {
   std::size_t Samples = 20000;
-  double NoiseFraction = 0.005;    // sigma / bounding-box diagonal
-  double UniformOutliers = 0.0;    // share of the sample count
-  double ClusteredOutliers = 0.0;  // share of the sample count
+  double NoiseFraction = 0.005;   // sigma / bounding-box diagonal
+  double UniformOutliers = 0.0;   // share of the sample count
+  double ClusteredOutliers = 0.0; // share of the sample count
   std::uint64_t Seed = 1;
 };
 

@@ -38,30 +38,34 @@ struct Output
 
 void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
 {
-  static const std::map<std::string, std::function<void(dmls::PipelineParameters&, double)>> setters = {
-    { "rho", [](auto& q, double x) { q.Classifier.Rho = x; } },
-    { "k", [](auto& q, double x) { q.Classifier.KNeighbors = static_cast<int>(x); } },
-    { "rule", [](auto& q, double x) { q.Classifier.Rule = static_cast<dmls::BigBallRule>(x != 0); } },
-    { "thetaff", [](auto& q, double x) { q.Classifier.ThetaFF = x; } },
-    { "thetaif", [](auto& q, double x) { q.Classifier.ThetaIF = x; } },
-    { "sparse", [](auto& q, double x) { q.Classifier.TraverseSparseCells = x != 0; } },
-    { "sparsefactor", [](auto& q, double x) { q.Classifier.OutlierSpacingFactor = x; } },
-    { "side", [](auto& q, double x) { q.Side = static_cast<dmls::SampleSide>(x != 0); } },
-    { "cocone", [](auto& q, double x) { q.Cocone.CoconeAngle = x; } },
-    { "edgespacing", [](auto& q, double x) { q.Cocone.EdgeSpacingFactor = x; } },
-    { "component", [](auto& q, double x) { q.Cocone.MinimumComponentFraction = x; } },
-    { "sparsesample", [](auto& q, double x) { q.Cocone.SparseSampleFactor = x; } },
-    { "maxedge", [](auto& q, double x) { q.Cocone.MaximumEdgeFactor = x; } },
-    { "spread", [](auto& q, double x) { q.Mls.Spread = static_cast<dmls::SpreadMode>(x != 0); } },
-    { "center", [](auto& q, double x) { q.Mls.Center = static_cast<dmls::SpreadCenter>(x != 0); } },
-    { "kernel", [](auto& q, double x) { q.Mls.Kernel = static_cast<dmls::KernelShape>(x != 0); } },
-    { "keep", [](auto& q, double x) { q.Mls.Keep = static_cast<dmls::KeepRule>(x != 0); } },
-    { "degree", [](auto& q, double x) { q.Mls.PolynomialDegree = static_cast<int>(x); } },
-    { "passes", [](auto& q, double x) { q.Mls.Passes = static_cast<int>(x); } },
-    { "spreadscale", [](auto& q, double x) { q.Mls.SpreadScale = x; } },
-    { "clamp", [](auto& q, double x) { q.Mls.RadiusClamp = x; } },
-    { "residual", [](auto& q, double x) { q.Mls.ResidualThreshold = x; } },
-  };
+  static const std::map<std::string, std::function<void(dmls::PipelineParameters&, double)>>
+    setters = {
+      { "rho", [](auto& q, double x) { q.Classifier.Rho = x; } },
+      { "k", [](auto& q, double x) { q.Classifier.KNeighbors = static_cast<int>(x); } },
+      { "rule",
+        [](auto& q, double x) { q.Classifier.Rule = static_cast<dmls::BigBallRule>(x != 0); } },
+      { "thetaff", [](auto& q, double x) { q.Classifier.ThetaFF = x; } },
+      { "thetaif", [](auto& q, double x) { q.Classifier.ThetaIF = x; } },
+      { "sparse", [](auto& q, double x) { q.Classifier.TraverseSparseCells = x != 0; } },
+      { "sparsefactor", [](auto& q, double x) { q.Classifier.OutlierSpacingFactor = x; } },
+      { "side", [](auto& q, double x) { q.Side = static_cast<dmls::SampleSide>(x != 0); } },
+      { "cocone", [](auto& q, double x) { q.Cocone.CoconeAngle = x; } },
+      { "edgespacing", [](auto& q, double x) { q.Cocone.EdgeSpacingFactor = x; } },
+      { "component", [](auto& q, double x) { q.Cocone.MinimumComponentFraction = x; } },
+      { "sparsesample", [](auto& q, double x) { q.Cocone.SparseSampleFactor = x; } },
+      { "maxedge", [](auto& q, double x) { q.Cocone.MaximumEdgeFactor = x; } },
+      { "spread", [](auto& q, double x) { q.Mls.Spread = static_cast<dmls::SpreadMode>(x != 0); } },
+      { "center",
+        [](auto& q, double x) { q.Mls.Center = static_cast<dmls::SpreadCenter>(x != 0); } },
+      { "kernel",
+        [](auto& q, double x) { q.Mls.Kernel = static_cast<dmls::KernelShape>(x != 0); } },
+      { "keep", [](auto& q, double x) { q.Mls.Keep = static_cast<dmls::KeepRule>(x != 0); } },
+      { "degree", [](auto& q, double x) { q.Mls.PolynomialDegree = static_cast<int>(x); } },
+      { "passes", [](auto& q, double x) { q.Mls.Passes = static_cast<int>(x); } },
+      { "spreadscale", [](auto& q, double x) { q.Mls.SpreadScale = x; } },
+      { "clamp", [](auto& q, double x) { q.Mls.RadiusClamp = x; } },
+      { "residual", [](auto& q, double x) { q.Mls.ResidualThreshold = x; } },
+    };
   const auto it = setters.find(key);
   if (it == setters.end())
   {
@@ -106,7 +110,8 @@ Output RunDelaunayMLS(const dmlsbench::NoisyCase& c, const dmls::PipelineParamet
     }
   }
   std::ostringstream note;
-  note << "outliers_in_sample=" << outliersInSample << " outliers_on_surface=" << outliersOnSurface << " ";
+  note << "outliers_in_sample=" << outliersInSample << " outliers_on_surface=" << outliersOnSurface
+       << " ";
   note << "source=" << static_cast<int>(r.Source) << " inner=" << r.Balls.InnerCount
        << " outer=" << r.Balls.OuterCount << " small=" << r.Balls.SmallCount
        << " sample=" << r.Sample.size() << " tris=" << r.Surface.Triangles.size()
@@ -208,7 +213,8 @@ int main(int argc, char* argv[])
     for (int i = 1; i < argc; ++i)
     {
       const std::string a = argv[i];
-      auto value = [&]() -> std::string {
+      auto value = [&]() -> std::string
+      {
         if (i + 1 >= argc)
         {
           throw std::runtime_error("missing value for " + a);
@@ -307,14 +313,25 @@ int main(int argc, char* argv[])
       {
         uncovered = reference.size();
       }
-      std::printf("%s\t%s\t%zu\t%.4f\t%.3f\t%.3f\t%s\t%.3f\t%.3g\t%.3g\t%.3g\t%.4f\t%.4f\t%.4f\t%.4f\t%.3f\t%s\n",
-        label.c_str(), mesh.substr(mesh.find_last_of('/') + 1).c_str(), spec.Samples,
-        spec.NoiseFraction, spec.UniformOutliers, spec.ClusteredOutliers, method.c_str(),
-        out.Points.empty() ? 0.0 : stats.Rms / noisyRms, stats.Rms, stats.P99, stats.Max,
+      std::printf("%s\t%s\t%zu\t%.4f\t%.3f\t%.3f\t%s\t%.3f\t%.3g\t%.3g\t%.3g\t%.4f\t%.4f\t%.4f\t%."
+                  "4f\t%.3f\t%s\n",
+        label.c_str(),
+        mesh.substr(mesh.find_last_of('/') + 1).c_str(),
+        spec.Samples,
+        spec.NoiseFraction,
+        spec.UniformOutliers,
+        spec.ClusteredOutliers,
+        method.c_str(),
+        out.Points.empty() ? 0.0 : stats.Rms / noisyRms,
+        stats.Rms,
+        stats.P99,
+        stats.Max,
         uniformCount ? double(uniformLeft) / uniformCount : 0.0,
         clusteredCount ? double(clusteredLeft) / clusteredCount : 0.0,
         method == "delaunay" ? 0.0 : 1.0 - double(inliersKept) / inliers.size(),
-        double(uncovered) / reference.size(), out.Seconds, out.Note.c_str());
+        double(uncovered) / reference.size(),
+        out.Seconds,
+        out.Note.c_str());
       std::fflush(stdout);
     }
   }

@@ -26,8 +26,9 @@ int vtkDelaunayBigBallClassifier::FillInputPortInformation(int, vtkInformation* 
   return 1;
 }
 
-int vtkDelaunayBigBallClassifier::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDelaunayBigBallClassifier::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPolyData* points = vtkPolyData::GetData(outputVector, 0);

@@ -9,8 +9,8 @@
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkNew.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
@@ -34,8 +34,9 @@ int vtkDelaunayKernelMLS::FillInputPortInformation(int port, vtkInformation* inf
   return 1;
 }
 
-int vtkDelaunayKernelMLS::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPolyData* surfaceInput = vtkPolyData::GetData(inputVector[1], 0);
@@ -122,13 +123,15 @@ int vtkDelaunayKernelMLS::RequestData(
         ++unmatched;
         continue;
       }
-      triangles.push_back({ static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b),
+      triangles.push_back({ static_cast<std::uint32_t>(a),
+        static_cast<std::uint32_t>(b),
         static_cast<std::uint32_t>(c) });
     }
   }
   if (unmatched > 0)
   {
-    vtkWarningMacro(<< unmatched << " surface triangles name points absent from input 0 and were ignored");
+    vtkWarningMacro(<< unmatched
+                    << " surface triangles name points absent from input 0 and were ignored");
   }
 
   std::vector<dmls::Vec3> inside;
@@ -186,9 +189,12 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SpreadMode: " << (this->SpreadMode == 0 ? "OneRing" : "Ball") << "\n";
-  os << indent << "SpreadCenter: " << (this->SpreadCenter == 0 ? "AtPoint" : "AtSurfaceVertex") << "\n";
+  os << indent << "SpreadCenter: " << (this->SpreadCenter == 0 ? "AtPoint" : "AtSurfaceVertex")
+     << "\n";
   os << indent << "Kernel: " << (this->Kernel == 0 ? "Box" : "Gaussian") << "\n";
-  os << indent << "KeepRule: " << (this->KeepRule == 0 ? "NearAnySurfaceVertex" : "NearNearestSurfaceVertex") << "\n";
+  os << indent
+     << "KeepRule: " << (this->KeepRule == 0 ? "NearAnySurfaceVertex" : "NearNearestSurfaceVertex")
+     << "\n";
   os << indent << "PolynomialDegree: " << this->PolynomialDegree << "\n";
   os << indent << "NumberOfPasses: " << this->NumberOfPasses << "\n";
   os << indent << "MinimumPointsQuadratic: " << this->MinimumPointsQuadratic << "\n";

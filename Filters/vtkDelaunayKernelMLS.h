@@ -48,7 +48,8 @@ public:
   ///@}
 
   ///@{
-  /** Centre of the spread ball of a non-surface point: 0 the point (default), 1 its surface vertex. */
+  /** Centre of the spread ball of a non-surface point: 0 the point (default), 1 its surface vertex.
+   */
   vtkSetMacro(SpreadCenter, int);
   vtkGetMacro(SpreadCenter, int);
   ///@}

@@ -46,7 +46,7 @@ void AddVertexCells(vtkPolyData* output)
   output->SetVerts(vertices);
 }
 
-template <typename ArrayType>
+template<typename ArrayType>
 vtkNew<ArrayType> MakeArray(const char* name, vtkIdType tuples, int components = 1)
 {
   vtkNew<ArrayType> array;
@@ -70,7 +70,8 @@ std::vector<double> Coordinates(vtkPointSet* input)
 
 dmls::ProgressCallback Progress(vtkAlgorithm* algorithm, double from, double to)
 {
-  return [=](double fraction) {
+  return [=](double fraction)
+  {
     algorithm->UpdateProgress(from + (to - from) * fraction);
     return algorithm->GetAbortExecute() == 0;
   };
@@ -84,8 +85,10 @@ void Warn(vtkAlgorithm* algorithm, const dmls::WarningList& warnings)
   }
 }
 
-void BuildPointOutput(vtkPointSet* input, const std::vector<vtkIdType>& inputIds,
-  const std::vector<dmls::Vec3>& positions, vtkPolyData* output)
+void BuildPointOutput(vtkPointSet* input,
+  const std::vector<vtkIdType>& inputIds,
+  const std::vector<dmls::Vec3>& positions,
+  vtkPolyData* output)
 {
   const vtkIdType count = static_cast<vtkIdType>(inputIds.size());
   auto points = MakePoints(input, count);
@@ -104,8 +107,10 @@ void BuildPointOutput(vtkPointSet* input, const std::vector<vtkIdType>& inputIds
   AddVertexCells(output);
 }
 
-void BuildClassifiedPoints(vtkPointSet* input, const dmls::PreparedCloud& cloud,
-  const dmls::Classification& balls, vtkPolyData* output)
+void BuildClassifiedPoints(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
+  const dmls::Classification& balls,
+  vtkPolyData* output)
 {
   std::vector<vtkIdType> ids;
   std::vector<dmls::Vec3> positions;
@@ -129,9 +134,14 @@ void BuildClassifiedPoints(vtkPointSet* input, const dmls::PreparedCloud& cloud,
   for (vtkIdType o = 0; o < count; ++o)
   {
     const std::int64_t u = unique[o];
-    spacing->SetValue(o, balls.MeanNeighborDistance.empty() ? 0.0 : balls.MeanNeighborDistance[u] * cloud.Scale);
-    label->SetValue(o, static_cast<unsigned char>(balls.Labels.empty() ? dmls::PointLabel::SmallBallsOnly : balls.Labels[u]));
-    inside->SetTuple(o, balls.InsideDirection.empty() ? dmls::Vec3{ 0, 0, 0 }.data() : balls.InsideDirection[u].data());
+    spacing->SetValue(
+      o, balls.MeanNeighborDistance.empty() ? 0.0 : balls.MeanNeighborDistance[u] * cloud.Scale);
+    label->SetValue(o,
+      static_cast<unsigned char>(
+        balls.Labels.empty() ? dmls::PointLabel::SmallBallsOnly : balls.Labels[u]));
+    inside->SetTuple(o,
+      balls.InsideDirection.empty() ? dmls::Vec3{ 0, 0, 0 }.data()
+                                    : balls.InsideDirection[u].data());
   }
   output->GetPointData()->AddArray(spacing);
   output->GetPointData()->AddArray(label);
@@ -139,7 +149,9 @@ void BuildClassifiedPoints(vtkPointSet* input, const dmls::PreparedCloud& cloud,
   output->GetPointData()->SetActiveScalars("PointLabel");
 }
 
-void BuildBalls(const dmls::PreparedCloud& cloud, const dmls::Classification& balls, vtkPolyData* output)
+void BuildBalls(const dmls::PreparedCloud& cloud,
+  const dmls::Classification& balls,
+  vtkPolyData* output)
 {
   const vtkIdType count = static_cast<vtkIdType>(balls.Balls.size());
   vtkNew<vtkPoints> points;
@@ -161,9 +173,11 @@ void BuildBalls(const dmls::PreparedCloud& cloud, const dmls::Classification& ba
   AddVertexCells(output);
 }
 
-void BuildSurface(vtkPointSet* input, const dmls::PreparedCloud& cloud,
+void BuildSurface(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
   const std::vector<dmls::Vec3>* localPositions,
-  const std::vector<std::array<std::uint32_t, 3>>& triangles, vtkPolyData* output)
+  const std::vector<std::array<std::uint32_t, 3>>& triangles,
+  vtkPolyData* output)
 {
   std::vector<vtkIdType> compact(cloud.Points.size(), -1);
   std::vector<vtkIdType> ids;
@@ -192,7 +206,8 @@ void BuildSurface(vtkPointSet* input, const dmls::PreparedCloud& cloud,
   BuildPointOutput(input, ids, positions, output);
   output->SetVerts(nullptr);
   vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(static_cast<vtkIdType>(triangles.size()), 3 * static_cast<vtkIdType>(triangles.size()));
+  polys->AllocateExact(
+    static_cast<vtkIdType>(triangles.size()), 3 * static_cast<vtkIdType>(triangles.size()));
   for (const auto& t : triangles)
   {
     const vtkIdType cell[3] = { compact[t[0]], compact[t[1]], compact[t[2]] };
@@ -201,8 +216,12 @@ void BuildSurface(vtkPointSet* input, const dmls::PreparedCloud& cloud,
   output->SetPolys(polys);
 }
 
-void BuildSmoothedOutputs(vtkPointSet* input, const dmls::PreparedCloud& cloud,
-  const dmls::MlsResult& mls, bool dropOutliers, vtkPolyData* smoothed, vtkPolyData* outliers)
+void BuildSmoothedOutputs(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
+  const dmls::MlsResult& mls,
+  bool dropOutliers,
+  vtkPolyData* smoothed,
+  vtkPolyData* outliers)
 {
   std::vector<vtkIdType> keptIds, outlierIds;
   std::vector<dmls::Vec3> keptPositions, outlierPositions;

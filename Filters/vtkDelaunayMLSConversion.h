@@ -34,15 +34,20 @@ void Warn(vtkAlgorithm* algorithm, const dmls::WarningList& warnings);
  * all input point data copied, a vtkOriginalPointIds array and one vertex cell
  * per point.
  */
-void BuildPointOutput(vtkPointSet* input, const std::vector<vtkIdType>& inputIds,
-  const std::vector<dmls::Vec3>& positions, vtkPolyData* output);
+void BuildPointOutput(vtkPointSet* input,
+  const std::vector<vtkIdType>& inputIds,
+  const std::vector<dmls::Vec3>& positions,
+  vtkPolyData* output);
 
 /** The input points (finite ones) with the classifier's per-point arrays. */
-void BuildClassifiedPoints(vtkPointSet* input, const dmls::PreparedCloud& cloud,
-  const dmls::Classification& balls, vtkPolyData* output);
+void BuildClassifiedPoints(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
+  const dmls::Classification& balls,
+  vtkPolyData* output);
 
 /** The Delaunay balls: centres as points with Radius and BallLabel arrays. */
-void BuildBalls(const dmls::PreparedCloud& cloud, const dmls::Classification& balls,
+void BuildBalls(const dmls::PreparedCloud& cloud,
+  const dmls::Classification& balls,
   vtkPolyData* output);
 
 /**
@@ -50,16 +55,22 @@ void BuildBalls(const dmls::PreparedCloud& cloud, const dmls::Classification& ba
  * data and vtkOriginalPointIds of their representatives. Vertices are placed at
  * `localPositions` (local frame), or at their exact input coordinates when it is null.
  */
-void BuildSurface(vtkPointSet* input, const dmls::PreparedCloud& cloud,
+void BuildSurface(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
   const std::vector<dmls::Vec3>* localPositions,
-  const std::vector<std::array<std::uint32_t, 3>>& triangles, vtkPolyData* output);
+  const std::vector<std::array<std::uint32_t, 3>>& triangles,
+  vtkPolyData* output);
 
 /**
  * Smoothed points (port 0 of the MLS filters) and outliers (port 2) from an MLS
  * result over `cloud`. Input points with non-finite coordinates go to the outliers.
  */
-void BuildSmoothedOutputs(vtkPointSet* input, const dmls::PreparedCloud& cloud,
-  const dmls::MlsResult& mls, bool dropOutliers, vtkPolyData* smoothed, vtkPolyData* outliers);
+void BuildSmoothedOutputs(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
+  const dmls::MlsResult& mls,
+  bool dropOutliers,
+  vtkPolyData* smoothed,
+  vtkPolyData* outliers);
 
 /** Input copied to a point output unchanged (the documented pass-through). */
 void PassThrough(vtkPointSet* input, vtkPolyData* output);

@@ -27,8 +27,9 @@ int vtkDelaunayMLSSmoothing::FillInputPortInformation(int, vtkInformation* info)
   return 1;
 }
 
-int vtkDelaunayMLSSmoothing::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPolyData* smoothed = vtkPolyData::GetData(outputVector, 0);
@@ -76,8 +77,10 @@ int vtkDelaunayMLSSmoothing::RequestData(
   try
   {
     const std::vector<double> xyz = conversion::Coordinates(input);
-    result = dmls::SmoothPointCloud(xyz.data(), static_cast<std::size_t>(input->GetNumberOfPoints()),
-      parameters, conversion::Progress(this, 0.0, finalShare));
+    result = dmls::SmoothPointCloud(xyz.data(),
+      static_cast<std::size_t>(input->GetNumberOfPoints()),
+      parameters,
+      conversion::Progress(this, 0.0, finalShare));
   }
   catch (const dmls::InvalidParameterError& error)
   {
@@ -108,8 +111,7 @@ int vtkDelaunayMLSSmoothing::RequestData(
   conversion::BuildSmoothedOutputs(
     input, result.Cloud, result.Smoothed, this->DropOutliers, smoothed, outliers);
   this->NumberOfOutliers = outliers->GetNumberOfPoints();
-  conversion::BuildSurface(
-    input, result.Cloud, nullptr, result.Surface.Triangles, preliminary);
+  conversion::BuildSurface(input, result.Cloud, nullptr, result.Surface.Triangles, preliminary);
   conversion::BuildSurface(
     input, result.Cloud, &result.Smoothed.Positions, result.Surface.Triangles, smoothedSurface);
   if (this->GenerateBalls)
@@ -129,8 +131,11 @@ int vtkDelaunayMLSSmoothing::RequestData(
     }
     try
     {
-      const dmls::TriangleSurface surface = dmls::ReconstructCoconeSurface(result.Smoothed.Positions,
-        kept, parameters.Cocone, conversion::Progress(this, finalShare, 0.99));
+      const dmls::TriangleSurface surface =
+        dmls::ReconstructCoconeSurface(result.Smoothed.Positions,
+          kept,
+          parameters.Cocone,
+          conversion::Progress(this, finalShare, 0.99));
       conversion::Warn(this, surface.Warnings);
       conversion::BuildSurface(
         input, result.Cloud, &result.Smoothed.Positions, surface.Triangles, finalSurface);
@@ -149,18 +154,26 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Rho: " << this->Rho << "\n";
   os << indent << "KNeighbors: " << this->KNeighbors << "\n";
-  os << indent << "BigBallRule: " << (this->BigBallRule == ALL_VERTICES ? "AllVertices" : "AnyVertex") << "\n";
+  os << indent
+     << "BigBallRule: " << (this->BigBallRule == ALL_VERTICES ? "AllVertices" : "AnyVertex")
+     << "\n";
   os << indent << "ThetaFF: " << this->ThetaFF << "\n";
   os << indent << "ThetaIF: " << this->ThetaIF << "\n";
   os << indent << "TraverseSparseCells: " << (this->TraverseSparseCells ? "On" : "Off") << "\n";
   os << indent << "OutlierSpacingFactor: " << this->OutlierSpacingFactor << "\n";
-  os << indent << "SampleSide: " << (this->SampleSide == INNER_BALLS ? "InnerBalls" : "OuterBalls") << "\n";
+  os << indent << "SampleSide: " << (this->SampleSide == INNER_BALLS ? "InnerBalls" : "OuterBalls")
+     << "\n";
   os << indent << "CoconeAngle: " << this->CoconeAngle << "\n";
   os << indent << "MaximumEdgeFactor: " << this->MaximumEdgeFactor << "\n";
   os << indent << "SpreadMode: " << (this->SpreadMode == ONE_RING ? "OneRing" : "Ball") << "\n";
-  os << indent << "SpreadCenter: " << (this->SpreadCenter == AT_POINT ? "AtPoint" : "AtSurfaceVertex") << "\n";
+  os << indent
+     << "SpreadCenter: " << (this->SpreadCenter == AT_POINT ? "AtPoint" : "AtSurfaceVertex")
+     << "\n";
   os << indent << "Kernel: " << (this->Kernel == BOX ? "Box" : "Gaussian") << "\n";
-  os << indent << "KeepRule: " << (this->KeepRule == NEAR_ANY_SURFACE_VERTEX ? "NearAnySurfaceVertex" : "NearNearestSurfaceVertex") << "\n";
+  os << indent << "KeepRule: "
+     << (this->KeepRule == NEAR_ANY_SURFACE_VERTEX ? "NearAnySurfaceVertex"
+                                                   : "NearNearestSurfaceVertex")
+     << "\n";
   os << indent << "PolynomialDegree: " << this->PolynomialDegree << "\n";
   os << indent << "NumberOfPasses: " << this->NumberOfPasses << "\n";
   os << indent << "MinimumPointsQuadratic: " << this->MinimumPointsQuadratic << "\n";

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class   vtkDelaunayMLSSmoothing
- * @brief   clean and smooth a noisy point cloud: big Delaunay balls, preliminary surface, Delaunay-kernel MLS
+ * @brief   clean and smooth a noisy point cloud: big Delaunay balls, preliminary surface,
+ * Delaunay-kernel MLS
  *
  * vtkDelaunayMLSSmoothing runs the whole method of Dey, Goswami and Sun
  * ("Smoothing Noisy Point Clouds with Delaunay Preprocessing and MLS") on any

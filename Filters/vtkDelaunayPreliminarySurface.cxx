@@ -28,8 +28,9 @@ int vtkDelaunayPreliminarySurface::FillInputPortInformation(int, vtkInformation*
   return 1;
 }
 
-int vtkDelaunayPreliminarySurface::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPointSet* input = vtkPointSet::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -109,7 +110,9 @@ int vtkDelaunayPreliminarySurface::RequestData(
 void vtkDelaunayPreliminarySurface::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SampleSelection: " << (this->SampleSelection == BALL_LABELS ? "BallLabels" : "AllPoints") << "\n";
+  os << indent
+     << "SampleSelection: " << (this->SampleSelection == BALL_LABELS ? "BallLabels" : "AllPoints")
+     << "\n";
   os << indent << "SampleSide: " << (this->SampleSide == 0 ? "InnerBalls" : "OuterBalls") << "\n";
   os << indent << "CoconeAngle: " << this->CoconeAngle << "\n";
   os << indent << "MaximumEdgeFactor: " << this->MaximumEdgeFactor << "\n";

@@ -4,10 +4,17 @@
 # unpacked by .ci/run (Debian's libcgal-demo) into DELAUNAYMLS_TEST_DATA.
 set(DELAUNAYMLS_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
   "Folder holding bun000.ply (the raw range scan)")
-set(DELAUNAYMLS_TEST_DATA "${CMAKE_BINARY_DIR}/testdata" CACHE PATH
+set(DELAUNAYMLS_TEST_DATA "${PROJECT_SOURCE_DIR}/build/testdata" CACHE PATH
   "Folder holding the ground-truth meshes (triceratops.off, bunny00.off, ...)")
 
 add_subdirectory(Cxx)
+
+# A VTK application built against the installed package (find_package + one target).
+add_test(NAME package.consumer
+  COMMAND "${CMAKE_COMMAND}" "-DBUILD_DIR=${CMAKE_BINARY_DIR}"
+    "-DWORK_DIR=${CMAKE_BINARY_DIR}/consumer-test" "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/Consumer"
+    "-DVTK_DIR=${VTK_DIR}" -P "${CMAKE_CURRENT_SOURCE_DIR}/Consumer/RunConsumer.cmake")
+set_tests_properties(package.consumer PROPERTIES TIMEOUT 600)
 add_subdirectory(Cli)
 if (DELAUNAYMLS_USE_PARAVIEW)
   add_subdirectory(Python)

@@ -71,19 +71,24 @@ void ClassifierParameters::Validate() const
   }
 }
 
-std::vector<double> MeanNeighborDistances(
-  const std::vector<Vec3>& points, int k, int threads, const ProgressCallback& progress)
+std::vector<double> MeanNeighborDistances(const std::vector<Vec3>& points,
+  int k,
+  int threads,
+  const ProgressCallback& progress)
 {
   std::vector<double> spacing(points.size(), 0.0);
   if (points.size() < 2)
   {
     return spacing;
   }
-  const std::size_t kEff = std::min<std::size_t>(static_cast<std::size_t>(std::max(1, k)), points.size() - 1);
+  const std::size_t kEff =
+    std::min<std::size_t>(static_cast<std::size_t>(std::max(1, k)), points.size() - 1);
   const KdTree tree(points);
   ParallelFor(
-    points.size(), threads,
-    [&](std::size_t begin, std::size_t end) {
+    points.size(),
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
       std::vector<std::pair<double, KdTree::Index>> neighbors;
       for (std::size_t i = begin; i < end; ++i)
       {
@@ -100,16 +105,17 @@ std::vector<double> MeanNeighborDistances(
   return spacing;
 }
 
-Classification ClassifyBigBalls(
-  const std::vector<Vec3>& points, const ClassifierParameters& parameters, const ProgressCallback& progress)
+Classification ClassifyBigBalls(const std::vector<Vec3>& points,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress)
 {
   parameters.Validate();
   Classification result;
   const std::size_t n = points.size();
   result.Labels.assign(n, PointLabel::SmallBallsOnly);
   result.InsideDirection.assign(n, Vec3{ 0.0, 0.0, 0.0 });
-  result.MeanNeighborDistance =
-    MeanNeighborDistances(points, parameters.KNeighbors, parameters.Threads, SubRange(progress, 0.0, 0.15));
+  result.MeanNeighborDistance = MeanNeighborDistances(
+    points, parameters.KNeighbors, parameters.Threads, SubRange(progress, 0.0, 0.15));
   if (n < 5 || AffineDimension(points) < 3)
   {
     result.Warnings.push_back("the points do not span 3D (fewer than 5 points, or all collinear or "
@@ -122,7 +128,8 @@ Classification ClassifyBigBalls(
   Report(progress, 0.55);
   if (triangulation.dimension() < 3)
   {
-    result.Warnings.push_back("the Delaunay triangulation is not 3-dimensional: no balls were classified");
+    result.Warnings.push_back(
+      "the Delaunay triangulation is not 3-dimensional: no balls were classified");
     return result;
   }
   const std::vector<cgal::Delaunay::Cell_handle> cells = cgal::NumberFiniteCells(triangulation);
@@ -135,8 +142,10 @@ Classification ClassifyBigBalls(
   std::vector<double> radii(cellCount, 0.0);
   std::vector<std::uint8_t> usable(cellCount, 0), big(cellCount, 0), sparse(cellCount, 0);
   ParallelFor(
-    cellCount, parameters.Threads,
-    [&](std::size_t begin, std::size_t end) {
+    cellCount,
+    parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
       for (std::size_t c = begin; c < end; ++c)
       {
         const auto& cell = cells[c];
@@ -158,13 +167,15 @@ Classification ClassifyBigBalls(
   const double cosFF = std::cos(parameters.ThetaFF * DegreesToRadians);
   const double sinIF = std::sin(parameters.ThetaIF * DegreesToRadians);
   auto traversable = [&](std::size_t c) { return big[c] || sparse[c]; };
-  auto deepFiniteFinite = [&](std::size_t a, std::size_t b) {
+  auto deepFiniteFinite = [&](std::size_t a, std::size_t b)
+  {
     const double ra = radii[a], rb = radii[b];
     const double d2 = SquaredDistance(centers[a], centers[b]);
     return d2 <= ra * ra + rb * rb - 2.0 * ra * rb * cosFF;
   };
   // Finite ball of cell `c` against the half-space beyond its hull facet opposite vertex i.
-  auto deepWithInfinity = [&](std::size_t c, int i) {
+  auto deepWithInfinity = [&](std::size_t c, int i)
+  {
     const auto& cell = cells[c];
     const Vec3 normal = cgal::FacetNormalAwayFrom(cell, i);
     if (Norm(normal) == 0.0)

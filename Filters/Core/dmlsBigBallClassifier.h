@@ -76,11 +76,14 @@ struct Classification
  * or a flat/collinear set give Valid = false and a warning.
  */
 Classification ClassifyBigBalls(const std::vector<Vec3>& points,
-  const ClassifierParameters& parameters, const ProgressCallback& progress = {});
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress = {});
 
 /** Mean distance from each point to its k nearest other points (k clipped to n-1). */
-std::vector<double> MeanNeighborDistances(
-  const std::vector<Vec3>& points, int k, int threads, const ProgressCallback& progress = {});
+std::vector<double> MeanNeighborDistances(const std::vector<Vec3>& points,
+  int k,
+  int threads,
+  const ProgressCallback& progress = {});
 } // namespace dmls
 
 #endif

@@ -57,7 +57,8 @@ void CoconeParameters::Validate() const
 }
 
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
-  const std::vector<std::uint32_t>& sample, const CoconeParameters& parameters,
+  const std::vector<std::uint32_t>& sample,
+  const CoconeParameters& parameters,
   const ProgressCallback& progress)
 {
   parameters.Validate();
@@ -104,9 +105,10 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<cgal::Delaunay::Cell_handle> cells = cgal::NumberFiniteCells(triangulation);
   std::vector<Vec3> centers(cells.size());
   std::vector<std::uint8_t> usable(cells.size(), 0);
-  ParallelFor(
-    cells.size(), parameters.Threads,
-    [&](std::size_t begin, std::size_t end) {
+  ParallelFor(cells.size(),
+    parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
       for (std::size_t c = begin; c < end; ++c)
       {
         double radius;
@@ -165,7 +167,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     {
       // Summed in vertex-id order so the pole does not depend on CGAL's order.
       auto& normals = hullNormals[v];
-      std::sort(normals.begin(), normals.end(),
+      std::sort(normals.begin(),
+        normals.end(),
         [](const auto& x, const auto& y) { return x.first < y.first; });
       Vec3 sum{ 0.0, 0.0, 0.0 };
       for (const auto& normal : normals)
@@ -180,8 +183,9 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
 
   // Candidate triangles: the dual Voronoi edge meets the cocone of every vertex.
   const double sinTheta = std::sin(parameters.CoconeAngle * DegreesToRadians);
-  auto meetsCocone = [&](std::uint32_t s, const Vec3& a, bool aIsDirection, const Vec3& b,
-                       bool bIsDirection) {
+  auto meetsCocone =
+    [&](std::uint32_t s, const Vec3& a, bool aIsDirection, const Vec3& b, bool bIsDirection)
+  {
     const Vec3& v = pole[s];
     if (Norm(v) == 0.0)
     {
@@ -258,9 +262,9 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
 
   if (parameters.EdgeSpacingFactor > 0.0 && !candidates.empty())
   {
-    const std::vector<double> spacing =
-      MeanNeighborDistances(samplePoints, 5, parameters.Threads);
-    auto tooLong = [&](std::uint32_t a, std::uint32_t b) {
+    const std::vector<double> spacing = MeanNeighborDistances(samplePoints, 5, parameters.Threads);
+    auto tooLong = [&](std::uint32_t a, std::uint32_t b)
+    {
       return Distance(samplePoints[a], samplePoints[b]) >
         parameters.EdgeSpacingFactor * std::min(spacing[a], spacing[b]);
     };
@@ -282,7 +286,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     {
       parent[i] = i;
     }
-    auto find = [&](std::uint32_t x) {
+    auto find = [&](std::uint32_t x)
+    {
       while (parent[x] != x)
       {
         parent[x] = parent[parent[x]];

@@ -57,7 +57,8 @@ struct TriangleSurface
 
 /** Reconstruct from points[sample[i]]; indices of the result refer to `points`. */
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
-  const std::vector<std::uint32_t>& sample, const CoconeParameters& parameters,
+  const std::vector<std::uint32_t>& sample,
+  const CoconeParameters& parameters,
   const ProgressCallback& progress = {});
 } // namespace dmls
 

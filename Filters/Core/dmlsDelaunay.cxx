@@ -18,7 +18,8 @@ void Triangulate(const std::vector<Vec3>& points, Delaunay& triangulation)
   input.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
   {
-    input.emplace_back(Point(points[i][0], points[i][1], points[i][2]), static_cast<std::uint32_t>(i));
+    input.emplace_back(
+      Point(points[i][0], points[i][1], points[i][2]), static_cast<std::uint32_t>(i));
   }
   triangulation.insert(input.begin(), input.end());
 }
@@ -37,13 +38,15 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation)
     {
       continue;
     }
-    std::array<std::uint32_t, 4> key{ cell->vertex(0)->info(), cell->vertex(1)->info(),
-      cell->vertex(2)->info(), cell->vertex(3)->info() };
+    std::array<std::uint32_t, 4> key{ cell->vertex(0)->info(),
+      cell->vertex(1)->info(),
+      cell->vertex(2)->info(),
+      cell->vertex(3)->info() };
     std::sort(key.begin(), key.end());
     keyed.emplace_back(key, cell);
   }
-  std::sort(keyed.begin(), keyed.end(),
-    [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(
+    keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<Delaunay::Cell_handle> cells;
   cells.reserve(keyed.size());
   for (std::size_t i = 0; i < keyed.size(); ++i)
@@ -56,8 +59,9 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation)
 
 std::array<Delaunay::Vertex_handle, 3> SortedFacet(const Delaunay::Cell_handle& cell, int i)
 {
-  std::array<Delaunay::Vertex_handle, 3> f{ cell->vertex((i + 1) % 4), cell->vertex((i + 2) % 4),
-    cell->vertex((i + 3) % 4) };
+  std::array<Delaunay::Vertex_handle, 3> f{
+    cell->vertex((i + 1) % 4), cell->vertex((i + 2) % 4), cell->vertex((i + 3) % 4)
+  };
   std::sort(f.begin(), f.end(), [](const auto& x, const auto& y) { return x->info() < y->info(); });
   return f;
 }
@@ -80,16 +84,22 @@ bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double&
 {
   // Vertices in index order: the same cell gives bit-identical centres whatever
   // the order CGAL stores its vertices in (which depends on insertion order).
-  std::array<Delaunay::Vertex_handle, 4> sorted{ cell->vertex(0), cell->vertex(1), cell->vertex(2),
-    cell->vertex(3) };
-  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x->info() < y->info(); });
+  std::array<Delaunay::Vertex_handle, 4> sorted{
+    cell->vertex(0), cell->vertex(1), cell->vertex(2), cell->vertex(3)
+  };
+  std::sort(sorted.begin(),
+    sorted.end(),
+    [](const auto& x, const auto& y) { return x->info() < y->info(); });
   const Point& a = sorted[0]->point();
   const Point& b = sorted[1]->point();
   const Point& c = sorted[2]->point();
   const Point& d = sorted[3]->point();
   const Vec3 u = ToVec(b) - ToVec(a), v = ToVec(c) - ToVec(a), w = ToVec(d) - ToVec(a);
-  const double longest = std::sqrt(std::max({ Dot(u, u), Dot(v, v), Dot(w, w),
-    SquaredDistance(ToVec(b), ToVec(c)), SquaredDistance(ToVec(b), ToVec(d)),
+  const double longest = std::sqrt(std::max({ Dot(u, u),
+    Dot(v, v),
+    Dot(w, w),
+    SquaredDistance(ToVec(b), ToVec(c)),
+    SquaredDistance(ToVec(b), ToVec(d)),
     SquaredDistance(ToVec(c), ToVec(d)) }));
   const double volume6 = Dot(u, Cross(v, w));
   if (std::abs(volume6) > 1e-12 * longest * longest * longest)

@@ -39,7 +39,8 @@ KdTree::KdTree(const std::vector<Vec3>& points)
 std::int32_t KdTree::Build(std::uint32_t begin, std::uint32_t end, int depth)
 {
   const auto& pts = *this->Points;
-  Vec3 lo{ std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+  Vec3 lo{ std::numeric_limits<double>::max(),
+    std::numeric_limits<double>::max(),
     std::numeric_limits<double>::max() };
   Vec3 hi{ -lo[0], -lo[1], -lo[2] };
   for (std::uint32_t i = begin; i < end; ++i)
@@ -70,10 +71,11 @@ std::int32_t KdTree::Build(std::uint32_t begin, std::uint32_t end, int depth)
     }
   }
   const std::uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(this->Order.begin() + begin, this->Order.begin() + mid,
-    this->Order.begin() + end, [&](Index a, Index b) {
-      return pts[a][axis] < pts[b][axis] || (pts[a][axis] == pts[b][axis] && a < b);
-    });
+  std::nth_element(this->Order.begin() + begin,
+    this->Order.begin() + mid,
+    this->Order.begin() + end,
+    [&](Index a, Index b)
+    { return pts[a][axis] < pts[b][axis] || (pts[a][axis] == pts[b][axis] && a < b); });
   this->Nodes[id].Axis = static_cast<std::uint8_t>(axis);
   this->Nodes[id].Split = pts[this->Order[mid]][axis];
   const std::int32_t left = this->Build(begin, mid, depth + 1);
@@ -83,8 +85,10 @@ std::int32_t KdTree::Build(std::uint32_t begin, std::uint32_t end, int depth)
   return id;
 }
 
-void KdTree::KNearest(const Vec3& query, std::size_t k,
-  std::vector<std::pair<double, Index>>& result, std::int64_t exclude) const
+void KdTree::KNearest(const Vec3& query,
+  std::size_t k,
+  std::vector<std::pair<double, Index>>& result,
+  std::int64_t exclude) const
 {
   result.clear();
   if (k == 0 || this->Nodes.empty())
@@ -93,17 +97,16 @@ void KdTree::KNearest(const Vec3& query, std::size_t k,
   }
   const auto& pts = *this->Points;
   // `result` is kept as a max-heap on (distance, index) while searching.
-  auto worse = [](const std::pair<double, Index>& a, const std::pair<double, Index>& b) {
-    return a < b;
-  };
+  auto worse = [](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
+  { return a < b; };
   std::int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
   while (top > 0)
   {
     const std::int32_t id = stack[--top];
-    const double bound = result.size() == k ? result.front().first
-                                            : std::numeric_limits<double>::infinity();
+    const double bound =
+      result.size() == k ? result.front().first : std::numeric_limits<double>::infinity();
     if (BoxDistanceSquared(query, this->BoxMin[id], this->BoxMax[id]) > bound)
     {
       continue;

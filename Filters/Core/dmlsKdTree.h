@@ -32,7 +32,9 @@ public:
    * The k nearest points to `query` as (squared distance, index) pairs sorted
    * by distance. Index `exclude` (e.g. the query point itself) is skipped.
    */
-  void KNearest(const Vec3& query, std::size_t k, std::vector<std::pair<double, Index>>& result,
+  void KNearest(const Vec3& query,
+    std::size_t k,
+    std::vector<std::pair<double, Index>>& result,
     std::int64_t exclude = -1) const;
 
   /** Index of the nearest point, or -1 for an empty tree. */

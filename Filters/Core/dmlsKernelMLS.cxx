@@ -35,8 +35,11 @@ struct Fit
  * With equal weights the plane is the exact minimiser of the MLS plane energy,
  * so no non-linear iteration is needed.
  */
-Fit FitAndProject(const Vec3& x, const std::vector<std::uint32_t>& neighbors,
-  const std::vector<Vec3>& source, double radius, const MlsParameters& parameters)
+Fit FitAndProject(const Vec3& x,
+  const std::vector<std::uint32_t>& neighbors,
+  const std::vector<Vec3>& source,
+  double radius,
+  const MlsParameters& parameters)
 {
   Fit fit;
   fit.Position = x;
@@ -75,7 +78,8 @@ Fit FitAndProject(const Vec3& x, const std::vector<std::uint32_t>& neighbors,
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
   const Eigen::Vector3d values = eigen.eigenvalues();
-  if (!(values(2) > 0.0) || values(1) <= 1e-12 * values(2) || values(1) - values(0) < 1e-6 * values(2))
+  if (!(values(2) > 0.0) || values(1) <= 1e-12 * values(2) ||
+    values(1) - values(0) < 1e-6 * values(2))
   {
     return fit; // collinear spread, or no dominant plane
   }
@@ -179,7 +183,8 @@ void MlsParameters::Validate() const
 
 MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const std::vector<std::array<std::uint32_t, 3>>& triangles,
-  const std::vector<Vec3>& insideDirection, const MlsParameters& parameters,
+  const std::vector<Vec3>& insideDirection,
+  const MlsParameters& parameters,
   const ProgressCallback& progress)
 {
   parameters.Validate();
@@ -254,8 +259,10 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const KdTree allTree(points);
   std::vector<std::uint32_t> nearestSurface(n, 0);
   ParallelFor(
-    n, parameters.Threads,
-    [&](std::size_t begin, std::size_t end) {
+    n,
+    parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
       for (std::size_t i = begin; i < end; ++i)
       {
         double d2 = 0.0;
@@ -299,8 +306,10 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   // Spreads (as indices into `points`), stored once and reused by every pass.
   std::vector<std::vector<std::uint32_t>> spreads(keptIndices.size());
   ParallelFor(
-    keptIndices.size(), parameters.Threads,
-    [&](std::size_t begin, std::size_t end) {
+    keptIndices.size(),
+    parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
       std::vector<KdTree::Index> hits;
       for (std::size_t k = begin; k < end; ++k)
       {
@@ -338,8 +347,10 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   for (int pass = 0; pass < parameters.Passes; ++pass)
   {
     ParallelFor(
-      keptIndices.size(), parameters.Threads,
-      [&](std::size_t begin, std::size_t end) {
+      keptIndices.size(),
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
+      {
         for (std::size_t k = begin; k < end; ++k)
         {
           const std::uint32_t i = keptIndices[k];
@@ -367,8 +378,10 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     }
     std::vector<std::uint8_t> reject(n, 0);
     ParallelFor(
-      keptIndices.size(), parameters.Threads,
-      [&](std::size_t begin, std::size_t end) {
+      keptIndices.size(),
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
+      {
         std::vector<double> values;
         for (std::size_t k = begin; k < end; ++k)
         {
@@ -456,8 +469,10 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   return result;
 }
 
-MlsResult SmoothWithNearestNeighbors(
-  const std::vector<Vec3>& points, int k, const MlsParameters& parameters, const ProgressCallback& progress)
+MlsResult SmoothWithNearestNeighbors(const std::vector<Vec3>& points,
+  int k,
+  const MlsParameters& parameters,
+  const ProgressCallback& progress)
 {
   parameters.Validate();
   if (k < 3)
@@ -478,8 +493,10 @@ MlsResult SmoothWithNearestNeighbors(
   for (int pass = 0; pass < parameters.Passes; ++pass)
   {
     ParallelFor(
-      n, parameters.Threads,
-      [&](std::size_t begin, std::size_t end) {
+      n,
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
+      {
         std::vector<std::pair<double, KdTree::Index>> neighbors;
         std::vector<std::uint32_t> spread;
         for (std::size_t i = begin; i < end; ++i)

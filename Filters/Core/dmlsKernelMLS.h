@@ -93,14 +93,17 @@ struct MlsResult
  */
 MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const std::vector<std::array<std::uint32_t, 3>>& triangles,
-  const std::vector<Vec3>& insideDirection, const MlsParameters& parameters,
+  const std::vector<Vec3>& insideDirection,
+  const MlsParameters& parameters,
   const ProgressCallback& progress = {});
 /**
  * The same plane + polynomial projection with Euclidean k-nearest-neighbour
  * spreads (the comparison of the paper: a k-NN kernel, no outlier removal).
  */
-MlsResult SmoothWithNearestNeighbors(const std::vector<Vec3>& points, int k,
-  const MlsParameters& parameters, const ProgressCallback& progress = {});
+MlsResult SmoothWithNearestNeighbors(const std::vector<Vec3>& points,
+  int k,
+  const MlsParameters& parameters,
+  const ProgressCallback& progress = {});
 } // namespace dmls
 
 #endif

@@ -20,24 +20,28 @@ int ResolveThreadCount(int threads)
   return hw == 0 ? 1 : static_cast<int>(hw);
 }
 
-void ParallelFor(std::size_t count, int threads,
-  const std::function<void(std::size_t, std::size_t)>& body, const ProgressCallback& progress)
+void ParallelFor(std::size_t count,
+  int threads,
+  const std::function<void(std::size_t, std::size_t)>& body,
+  const ProgressCallback& progress)
 {
   if (count == 0)
   {
     return;
   }
-  const int workers = std::max(1, std::min<int>(ResolveThreadCount(threads),
-                                    static_cast<int>((count + 255) / 256)));
+  const int workers =
+    std::max(1, std::min<int>(ResolveThreadCount(threads), static_cast<int>((count + 255) / 256)));
   // Small chunks keep progress and abort responsive; 64 chunks per worker at least.
-  const std::size_t chunk = std::max<std::size_t>(64, count / (static_cast<std::size_t>(workers) * 64));
+  const std::size_t chunk =
+    std::max<std::size_t>(64, count / (static_cast<std::size_t>(workers) * 64));
   std::atomic<std::size_t> next{ 0 };
   std::atomic<std::size_t> done{ 0 };
   std::atomic<bool> stop{ false };
   std::exception_ptr failure;
   std::mutex failureMutex;
 
-  auto work = [&](bool reporter) {
+  auto work = [&](bool reporter)
+  {
     try
     {
       while (!stop.load(std::memory_order_relaxed))

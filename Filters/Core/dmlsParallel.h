@@ -22,8 +22,10 @@ namespace dmls
  * `progress` between chunks; when it returns false the remaining chunks are
  * skipped and AbortedError is thrown after all threads joined.
  */
-void ParallelFor(std::size_t count, int threads,
-  const std::function<void(std::size_t, std::size_t)>& body, const ProgressCallback& progress);
+void ParallelFor(std::size_t count,
+  int threads,
+  const std::function<void(std::size_t, std::size_t)>& body,
+  const ProgressCallback& progress);
 
 /** Number of threads `threads` resolves to (0 = hardware concurrency, at least 1). */
 int ResolveThreadCount(int threads);

@@ -28,8 +28,10 @@ void Append(WarningList& to, const WarningList& from)
 }
 } // namespace
 
-std::vector<std::uint32_t> SelectSample(
-  const Classification& balls, SampleSide side, SampleSource& source, WarningList& warnings)
+std::vector<std::uint32_t> SelectSample(const Classification& balls,
+  SampleSide side,
+  SampleSource& source,
+  WarningList& warnings)
 {
   std::vector<std::uint32_t> inner, outer, all;
   for (std::uint32_t i = 0; i < balls.Labels.size(); ++i)
@@ -74,8 +76,10 @@ std::vector<std::uint32_t> SelectSample(
   return all;
 }
 
-SmoothingResult SmoothPointCloud(const double* xyz, std::size_t count,
-  const PipelineParameters& parameters, const ProgressCallback& progress)
+SmoothingResult SmoothPointCloud(const double* xyz,
+  std::size_t count,
+  const PipelineParameters& parameters,
+  const ProgressCallback& progress)
 {
   parameters.Classifier.Validate();
   parameters.Cocone.Validate();
@@ -106,8 +110,11 @@ SmoothingResult SmoothPointCloud(const double* xyz, std::size_t count,
   Append(result.Warnings, result.Surface.Warnings);
 
   start = std::chrono::steady_clock::now();
-  result.Smoothed = SmoothWithDelaunayKernel(points, result.Surface.Triangles,
-    result.Balls.InsideDirection, parameters.Mls, SubRange(progress, 0.7, 1.0));
+  result.Smoothed = SmoothWithDelaunayKernel(points,
+    result.Surface.Triangles,
+    result.Balls.InsideDirection,
+    parameters.Mls,
+    SubRange(progress, 0.7, 1.0));
   result.Times.SmoothingSeconds = SecondsSince(start);
   Append(result.Warnings, result.Smoothed.Warnings);
   result.Processed = !result.Surface.Triangles.empty();

@@ -63,12 +63,16 @@ struct SmoothingResult
  * the requested side, then the other, then all points when a side has fewer
  * than 4 points or covers too little of the cloud.
  */
-std::vector<std::uint32_t> SelectSample(const Classification& balls, SampleSide side,
-  SampleSource& source, WarningList& warnings);
+std::vector<std::uint32_t> SelectSample(const Classification& balls,
+  SampleSide side,
+  SampleSource& source,
+  WarningList& warnings);
 
 /** Run every stage; progress goes from 0 to 1 over the whole pipeline. */
-SmoothingResult SmoothPointCloud(const double* xyz, std::size_t count,
-  const PipelineParameters& parameters, const ProgressCallback& progress = {});
+SmoothingResult SmoothPointCloud(const double* xyz,
+  std::size_t count,
+  const PipelineParameters& parameters,
+  const ProgressCallback& progress = {});
 } // namespace dmls
 
 #endif

@@ -32,7 +32,8 @@ struct PreparedCloud
 
   Vec3 ToInputFrame(const Vec3& local) const
   {
-    return { local[0] * this->Scale + this->Origin[0], local[1] * this->Scale + this->Origin[1],
+    return { local[0] * this->Scale + this->Origin[0],
+      local[1] * this->Scale + this->Origin[1],
       local[2] * this->Scale + this->Origin[2] };
   }
 };

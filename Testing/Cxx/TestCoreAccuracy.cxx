@@ -17,7 +17,8 @@ int failures = 0;
 
 void Check(bool condition, const std::string& what, double value, double limit)
 {
-  std::printf("%-60s %10.4f (limit %.4f) %s\n", what.c_str(), value, limit, condition ? "ok" : "FAILED");
+  std::printf(
+    "%-60s %10.4f (limit %.4f) %s\n", what.c_str(), value, limit, condition ? "ok" : "FAILED");
   if (!condition)
   {
     ++failures;
@@ -29,8 +30,10 @@ struct Measure
   double Ratio = 0, UniformSurviving = 0, ClusteredSurviving = 0, TrueLost = 0;
 };
 
-Measure Evaluate(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase& c,
-  const std::vector<dmls::Vec3>& output, const std::vector<std::uint8_t>& kind)
+Measure Evaluate(const dmlsbench::GroundTruth& truth,
+  const dmlsbench::NoisyCase& c,
+  const std::vector<dmls::Vec3>& output,
+  const std::vector<std::uint8_t>& kind)
 {
   std::vector<dmls::Vec3> inliers;
   std::size_t injectedUniform = 0, injectedClustered = 0;
@@ -57,8 +60,10 @@ Measure Evaluate(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase
   return m;
 }
 
-Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase& c,
-  int threads, std::vector<dmls::Vec3>* positions = nullptr)
+Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
+  const dmlsbench::NoisyCase& c,
+  int threads,
+  std::vector<dmls::Vec3>* positions = nullptr)
 {
   std::vector<double> xyz;
   for (const auto& p : c.Points)
@@ -124,9 +129,14 @@ int main(int argc, char* argv[])
     for (int k : { 10, 20, 40 })
       bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
     // A known loss on noise alone at this density (see Benchmarks/README.md): within 1.25x.
-    Check(m.Ratio < 1.25 * bestKnn, model + ": ratio within 1.25x of the best k-NN MLS (k=10,20,40)",
-      m.Ratio, 1.25 * bestKnn);
-    Check(oneThread == twoThreads, model + ": 1 and 2 threads give identical output", oneThread == twoThreads, 1);
+    Check(m.Ratio < 1.25 * bestKnn,
+      model + ": ratio within 1.25x of the best k-NN MLS (k=10,20,40)",
+      m.Ratio,
+      1.25 * bestKnn);
+    Check(oneThread == twoThreads,
+      model + ": 1 and 2 threads give identical output",
+      oneThread == twoThreads,
+      1);
 
     spec.UniformOutliers = 0.02;
     const dmlsbench::NoisyCase outliers = truth.Make(spec);
@@ -134,8 +144,12 @@ int main(int argc, char* argv[])
     // Measured (20K points): ratio 0.47, 20-28 % of uniform outliers survive (projected onto
     // the surface), 0.1 % of true points lost.
     Check(o.Ratio <= 0.6, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.6);
-    Check(o.UniformSurviving <= 0.4, model + ": 2 % uniform outliers, surviving", o.UniformSurviving, 0.4);
-    Check(o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
+    Check(o.UniformSurviving <= 0.4,
+      model + ": 2 % uniform outliers, surviving",
+      o.UniformSurviving,
+      0.4);
+    Check(
+      o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
   }
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;

@@ -44,7 +44,11 @@ vtkNew<vtkPolyData> Cloud(const std::vector<std::array<double, 3>>& xyz, int typ
   return cloud;
 }
 
-std::vector<std::array<double, 3>> Sphere(int count, double sigma, double offset, double scale, unsigned seed)
+std::vector<std::array<double, 3>> Sphere(int count,
+  double sigma,
+  double offset,
+  double scale,
+  unsigned seed)
 {
   std::mt19937 random(seed);
   std::normal_distribution<double> gauss(0.0, 1.0);
@@ -85,11 +89,13 @@ Counts RunAll(vtkPolyData* cloud, const std::string& name)
   mls->SetSurfaceConnection(surface->GetOutputPort());
   mls->AddObserver(vtkCommand::WarningEvent, quiet);
   mls->Update();
-  std::printf("%s: in %lld, kept %lld, outliers %lld\n", name.c_str(),
+  std::printf("%s: in %lld, kept %lld, outliers %lld\n",
+    name.c_str(),
     static_cast<long long>(cloud->GetNumberOfPoints()),
     static_cast<long long>(smoothing->GetOutput(0)->GetNumberOfPoints()),
     static_cast<long long>(smoothing->GetOutput(2)->GetNumberOfPoints()));
-  return { smoothing->GetOutput(0)->GetNumberOfPoints(), smoothing->GetOutput(2)->GetNumberOfPoints() };
+  return { smoothing->GetOutput(0)->GetNumberOfPoints(),
+    smoothing->GetOutput(2)->GetNumberOfPoints() };
 }
 } // namespace
 
@@ -126,7 +132,8 @@ int main()
   {
     std::vector<std::array<double, 3>> copies(500, { 1.0, 2.0, 3.0 });
     auto cloud = Cloud(copies);
-    Check(RunAll(cloud, "500 copies of one point").Kept == 500, "copies of one point are passed through");
+    Check(RunAll(cloud, "500 copies of one point").Kept == 500,
+      "copies of one point are passed through");
   }
   {
     // Many duplicates on a sphere: each copy gets its representative's result.
@@ -164,7 +171,8 @@ int main()
     xyz.push_back({ 0, 0, -inf });
     auto cloud = Cloud(xyz);
     const Counts c = RunAll(cloud, "NaN/Inf");
-    Check(c.Kept + c.Outliers == 3003 && c.Outliers >= 3, "NaN/Inf points are reported on the outlier port");
+    Check(c.Kept + c.Outliers == 3003 && c.Outliers >= 3,
+      "NaN/Inf points are reported on the outlier port");
   }
   {
     // Float coordinates and a LiDAR-like offset: same result as at the origin.
@@ -182,7 +190,8 @@ int main()
     b->Update();
     // Discrete structures (Delaunay, Cocone) may flip on the last bits of a translated
     // input, so individual points may differ; the result as a whole must not.
-    const vtkIdType na = a->GetOutput()->GetNumberOfPoints(), nb = b->GetOutput()->GetNumberOfPoints();
+    const vtkIdType na = a->GetOutput()->GetNumberOfPoints(),
+                    nb = b->GetOutput()->GetNumberOfPoints();
     std::vector<double> differences;
     for (vtkIdType i = 0; na == nb && i < na; ++i)
     {
@@ -196,7 +205,10 @@ int main()
     const double median = differences.empty() ? 1.0 : differences[differences.size() / 2];
     const double p95 = differences.empty() ? 1.0 : differences[differences.size() * 95 / 100];
     std::printf("offset 5e6: kept %lld vs %lld, median difference %.3g, 95th percentile %.3g\n",
-      static_cast<long long>(na), static_cast<long long>(nb), median, p95);
+      static_cast<long long>(na),
+      static_cast<long long>(nb),
+      median,
+      p95);
     // Measured: median 2e-4 (5 % of sigma), 95th percentile 2e-3 (45 % of sigma).
     Check(std::abs(na - nb) <= na / 200 && median < 0.1 * 0.005 && p95 < 0.005,
       "a cloud 5e6 from the origin smooths like the same cloud at the origin");

@@ -113,13 +113,15 @@ int main()
     bool* Monotonic;
   } state{ &progressEvents, &lastProgress, &monotonic };
   progress->SetClientData(&state);
-  progress->SetCallback([](vtkObject*, unsigned long, void* client, void* call) {
-    auto* s = static_cast<ProgressState*>(client);
-    const double value = *static_cast<double*>(call);
-    *s->Monotonic = *s->Monotonic && value >= *s->Last;
-    *s->Last = value;
-    ++*s->Events;
-  });
+  progress->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void* call)
+    {
+      auto* s = static_cast<ProgressState*>(client);
+      const double value = *static_cast<double*>(call);
+      *s->Monotonic = *s->Monotonic && value >= *s->Last;
+      *s->Last = value;
+      ++*s->Events;
+    });
   smoothing->AddObserver(vtkCommand::ProgressEvent, progress);
   smoothing->Update();
   vtkPolyData* smoothed = smoothing->GetOutput(0);
@@ -127,15 +129,20 @@ int main()
 
   // Accuracy: measured RMS 0.0043 for noise sigma 0.01 (ratio 0.43).
   const double rms = SphereRms(smoothed);
-  std::printf("sphere RMS %.5f (noise %.5f), kept %lld, outliers %lld\n", rms, sigma,
+  std::printf("sphere RMS %.5f (noise %.5f), kept %lld, outliers %lld\n",
+    rms,
+    sigma,
     static_cast<long long>(smoothed->GetNumberOfPoints()),
     static_cast<long long>(outliers->GetNumberOfPoints()));
   Check(rms < 0.6 * sigma, "smoothed points are closer to the sphere than 0.6 sigma");
-  Check(progressEvents > 10 && monotonic && lastProgress == 1.0, "progress rises monotonically to 1");
+  Check(
+    progressEvents > 10 && monotonic && lastProgress == 1.0, "progress rises monotonically to 1");
 
   // Every input point is either kept or an outlier, exactly once.
-  auto* keptIds = vtkIdTypeArray::SafeDownCast(smoothed->GetPointData()->GetArray("vtkOriginalPointIds"));
-  auto* outlierIds = vtkIdTypeArray::SafeDownCast(outliers->GetPointData()->GetArray("vtkOriginalPointIds"));
+  auto* keptIds =
+    vtkIdTypeArray::SafeDownCast(smoothed->GetPointData()->GetArray("vtkOriginalPointIds"));
+  auto* outlierIds =
+    vtkIdTypeArray::SafeDownCast(outliers->GetPointData()->GetArray("vtkOriginalPointIds"));
   Check(keptIds && outlierIds, "both point ports carry vtkOriginalPointIds");
   if (!keptIds || !outlierIds)
     return 1;
@@ -150,11 +157,13 @@ int main()
   vtkIdType outliersKept = 0;
   for (vtkIdType i = 0; i < keptIds->GetNumberOfValues(); ++i)
     outliersKept += keptIds->GetValue(i) >= 8000;
-  Check(outliersKept <= 16, "at most 10 % of the far outliers survive (" + std::to_string(outliersKept) + ")");
+  Check(outliersKept <= 16,
+    "at most 10 % of the far outliers survive (" + std::to_string(outliersKept) + ")");
   vtkIdType inliersLost = 0;
   for (vtkIdType i = 0; i < outlierIds->GetNumberOfValues(); ++i)
     inliersLost += outlierIds->GetValue(i) < 8000;
-  Check(inliersLost <= 40, "at most 0.5 % of the true points are removed (" + std::to_string(inliersLost) + ")");
+  Check(inliersLost <= 40,
+    "at most 0.5 % of the true points are removed (" + std::to_string(inliersLost) + ")");
 
   // Point data of kept points is the input's.
   auto* colors = vtkUnsignedCharArray::SafeDownCast(smoothed->GetPointData()->GetArray("Colors"));
@@ -164,12 +173,15 @@ int main()
     const vtkIdType id = keptIds->GetValue(i);
     auto* input = vtkUnsignedCharArray::SafeDownCast(cloud->GetPointData()->GetArray("Colors"));
     for (int c = 0; c < 3; ++c)
-      colorsMatch = colorsMatch && colors->GetTypedComponent(i, c) == input->GetTypedComponent(id, c);
+      colorsMatch =
+        colorsMatch && colors->GetTypedComponent(i, c) == input->GetTypedComponent(id, c);
   }
   Check(colorsMatch, "input colours are passed through for kept points");
-  for (const char* name : { "SpreadRadius", "SpreadSize", "FitDegree", "OnPreliminarySurface", "Normals" })
+  for (const char* name :
+    { "SpreadRadius", "SpreadSize", "FitDegree", "OnPreliminarySurface", "Normals" })
     Check(smoothed->GetPointData()->GetArray(name) != nullptr, std::string("array ") + name);
-  Check(smoothed->GetNumberOfVerts() == smoothed->GetNumberOfPoints(), "one vertex cell per output point");
+  Check(smoothed->GetNumberOfVerts() == smoothed->GetNumberOfPoints(),
+    "one vertex cell per output point");
 
   // Normals point outward on a clean sphere, where inside and outside are known.
   // (With scattered outliers the inner/outer labels, hence the sides, are not reliable yet.)
@@ -188,7 +200,8 @@ int main()
       normals->GetTuple(i, n);
       outward += p[0] * n[0] + p[1] * n[1] + p[2] * n[2] > 0.0;
     }
-    std::printf("outward normals: %lld of %lld\n", static_cast<long long>(outward),
+    std::printf("outward normals: %lld of %lld\n",
+      static_cast<long long>(outward),
       static_cast<long long>(out->GetNumberOfPoints()));
     Check(outward >= 0.97 * out->GetNumberOfPoints(), "at least 97 % of the normals point outward");
   }
@@ -199,7 +212,8 @@ int main()
   Check(preliminary->GetNumberOfPolys() > 8000 &&
       preliminary->GetNumberOfPolys() == smoothedSurface->GetNumberOfPolys(),
     "smoothed surface keeps the preliminary surface's triangles");
-  Check(SphereRms(smoothedSurface) < SphereRms(preliminary), "smoothing moves the surface towards the sphere");
+  Check(SphereRms(smoothedSurface) < SphereRms(preliminary),
+    "smoothing moves the surface towards the sphere");
 
   // The three stages wired by hand give the all-in-one result.
   vtkNew<vtkDelaunayBigBallClassifier> classifier;
@@ -229,21 +243,25 @@ int main()
   invalid->SetInputData(cloud);
   invalid->SetRho(0.0);
   vtkNew<vtkCallbackCommand> swallow; // keep the expected error off the console
-  swallow->SetCallback([](vtkObject*, unsigned long, void* client, void*) { ++*static_cast<int*>(client); });
+  swallow->SetCallback(
+    [](vtkObject*, unsigned long, void* client, void*) { ++*static_cast<int*>(client); });
   int errors = 0;
   swallow->SetClientData(&errors);
   invalid->AddObserver(vtkCommand::ErrorEvent, swallow);
   invalid->Update();
-  Check(errors == 1 && invalid->GetOutput()->GetNumberOfPoints() == 0, "Rho = 0 is reported as an error");
+  Check(errors == 1 && invalid->GetOutput()->GetNumberOfPoints() == 0,
+    "Rho = 0 is reported as an error");
 
   // Abort from a progress observer stops the run and leaves empty outputs.
   vtkNew<vtkDelaunayMLSSmoothing> aborted;
   aborted->SetInputData(cloud);
   vtkNew<vtkCallbackCommand> abortAtHalf;
-  abortAtHalf->SetCallback([](vtkObject* caller, unsigned long, void*, void* call) {
-    if (*static_cast<double*>(call) > 0.3)
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-  });
+  abortAtHalf->SetCallback(
+    [](vtkObject* caller, unsigned long, void*, void* call)
+    {
+      if (*static_cast<double*>(call) > 0.3)
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    });
   aborted->AddObserver(vtkCommand::ProgressEvent, abortAtHalf);
   aborted->AddObserver(vtkCommand::WarningEvent, swallow);
   aborted->Update();
