@@ -1,0 +1,664 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "CommandLine.h"
+
+#include "NumberText.h"
+
+#include "vtkDelaunayMLSSmoothing.h"
+#include "vtkNew.h"
+
+#include <cctype>
+#include <climits>
+#include <cmath>
+#include <functional>
+#include <initializer_list>
+#include <sstream>
+#include <vector>
+
+namespace dmlscli
+{
+namespace
+{
+using Filter = vtkDelaunayMLSSmoothing;
+
+struct Option
+{
+  const char* Name;
+  const char* Short; // or nullptr
+  const char* Value; // placeholder of the value, nullptr for a flag
+  const char* Help;
+  // Words by which the filter's messages name the parameter the option sets.
+  const char* Parameters;
+  std::function<std::string(Filter*)> Shown; // the default, or nullptr
+  std::function<void(const std::string& option, const std::string& value, Filter*, Settings&)> Set;
+};
+
+struct Group
+{
+  const char* Title;
+  std::vector<Option> Options;
+};
+
+double Real(const std::string& option, const std::string& text)
+{
+  double value = 0.0;
+  bool outOfRange = false;
+  if (!ParseReal(text, value, &outOfRange))
+  {
+    throw UsageError(option + ": " + Quote(text) +
+      (outOfRange ? " is out of the range of a double" : " is not a number"));
+  }
+  if (!std::isfinite(value))
+  {
+    throw UsageError(option + ": expects a finite number, not " + Quote(text));
+  }
+  return value;
+}
+
+int Integer(const std::string& option, const std::string& text, long long lowest, long long highest)
+{
+  long long value = 0;
+  bool outOfRange = false;
+  if (!ParseInteger(text, value, &outOfRange))
+  {
+    double real;
+    if (outOfRange)
+    {
+      throw UsageError(option + ": " + Quote(text) + " is out of range");
+    }
+    throw UsageError(option + ": " + Quote(text) +
+      (ParseReal(text, real) ? " is not an integer" : " is not a number"));
+  }
+  if (value < lowest || value > highest)
+  {
+    const std::string range = highest == INT_MAX
+      ? ">= " + std::to_string(lowest)
+      : "in [" + std::to_string(lowest) + ", " + std::to_string(highest) + "]";
+    throw UsageError(option + ": must be " + range + ", not " + Quote(text));
+  }
+  return static_cast<int>(value);
+}
+
+void Require(bool valid, const std::string& option, const std::string& text, const char* what)
+{
+  if (!valid)
+  {
+    throw UsageError(option + ": must be " + what + ", not " + Quote(text));
+  }
+}
+
+int Choice(const std::string& option,
+  const std::string& text,
+  std::initializer_list<const char*> words)
+{
+  int index = 0;
+  std::string list;
+  for (const char* word : words)
+  {
+    if (text == word)
+    {
+      return index;
+    }
+    list += (index ? (index + 1 == static_cast<int>(words.size()) ? " or " : ", ") : "") +
+      std::string(word);
+    ++index;
+  }
+  throw UsageError(option + ": expects " + list + ", not " + Quote(text));
+}
+
+std::string Word(int value, std::initializer_list<const char*> words)
+{
+  int index = 0;
+  for (const char* word : words)
+  {
+    if (index++ == value)
+    {
+      return word;
+    }
+  }
+  return std::to_string(value);
+}
+
+std::string Shown(double value)
+{
+  return FormatReal(value);
+}
+
+const std::vector<Group>& Groups()
+{
+  static const std::vector<Group> groups = {
+    { "Output",
+      {
+        { "--output",
+          "-o",
+          "FILE",
+          "the smoothed points (required)",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string& v, Filter*, Settings& s) { s.Output = v; } },
+        { "--outliers",
+          nullptr,
+          "FILE",
+          "the removed points at their input positions, with vtkOriginalPointIds",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string& v, Filter*, Settings& s) { s.Outliers = v; } },
+        { "--surface",
+          nullptr,
+          "FILE",
+          "the preliminary surface with its vertices at their smoothed positions (.ply, .vtp or "
+          ".vtk)",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string& v, Filter*, Settings& s) { s.Surface = v; } },
+        { "--preliminary-surface",
+          nullptr,
+          "FILE",
+          "the surface reconstructed from the points on big balls, before smoothing",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string& v, Filter*, Settings& s)
+          { s.PreliminarySurface = v; } },
+        { "--final-surface",
+          nullptr,
+          "FILE",
+          "reconstruct a Cocone surface of the smoothed points and write it",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string& v, Filter* f, Settings& s)
+          {
+            s.FinalSurface = v;
+            f->GenerateFinalSurfaceOn();
+          } },
+        { "--balls",
+          nullptr,
+          "FILE",
+          "the Delaunay balls as centres with Radius and BallLabel (about 6.5 per point)",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string& v, Filter* f, Settings& s)
+          {
+            s.Balls = v;
+            f->GenerateBallsOn();
+          } },
+        { "--force",
+          nullptr,
+          nullptr,
+          "allow an output to replace the input file",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string&, Filter*, Settings& s) { s.Force = true; } },
+        { "--quiet",
+          "-q",
+          nullptr,
+          "print only warnings and errors",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string&, Filter*, Settings& s) { s.Quiet = true; } },
+      } },
+    { "Outliers (big Delaunay balls)",
+      {
+        { "--rho",
+          nullptr,
+          "R",
+          "a Delaunay ball is big when its radius exceeds R times the mean neighbour distance of "
+          "its vertices; > 0",
+          "Rho",
+          [](Filter* f) { return Shown(f->GetRho()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double r = Real(o, v);
+            Require(r > 0.0, o, v, "> 0");
+            f->SetRho(r);
+          } },
+        { "--k-neighbors",
+          nullptr,
+          "K",
+          "neighbours averaged for the mean neighbour distance; >= 1",
+          "KNeighbors",
+          [](Filter* f) { return std::to_string(f->GetKNeighbors()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetKNeighbors(Integer(o, v, 1, INT_MAX)); } },
+        { "--big-ball-rule",
+          nullptr,
+          "all|any",
+          "the big-ball test must hold for all four vertices of a ball, or for any one",
+          "BigBallRule",
+          [](Filter* f) {
+            return Word(f->GetBigBallRule(), { "all", "any" });
+          },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&) {
+            f->SetBigBallRule(Choice(o, v, { "all", "any" }));
+          } },
+        { "--theta-ff",
+          nullptr,
+          "DEG",
+          "two adjacent big balls intersect deeply when their boundaries meet at less than DEG "
+          "degrees; in (0, 180)",
+          "ThetaFF",
+          [](Filter* f) { return Shown(f->GetThetaFF()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double a = Real(o, v);
+            Require(a > 0.0 && a < 180.0, o, v, "in (0, 180)");
+            f->SetThetaFF(a);
+          } },
+        { "--theta-if",
+          nullptr,
+          "DEG",
+          "a big ball and the outside intersect deeply below DEG degrees; in (0, 90)",
+          "ThetaIF",
+          [](Filter* f) { return Shown(f->GetThetaIF()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double a = Real(o, v);
+            Require(a > 0.0 && a < 90.0, o, v, "in (0, 90)");
+            f->SetThetaIF(a);
+          } },
+        { "--no-traverse-sparse-cells",
+          nullptr,
+          nullptr,
+          "do not let the walk from the outside cross cells that touch sparse points (by default "
+          "it does, so scattered outliers cannot cut the outside into pieces)",
+          "TraverseSparseCells",
+          nullptr,
+          [](const std::string&, const std::string&, Filter* f, Settings&)
+          { f->TraverseSparseCellsOff(); } },
+        { "--outlier-spacing-factor",
+          nullptr,
+          "F",
+          "a point is sparse when its mean neighbour distance exceeds F times the median; >= 1",
+          "OutlierSpacingFactor",
+          [](Filter* f) { return Shown(f->GetOutlierSpacingFactor()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 1.0, o, v, ">= 1");
+            f->SetOutlierSpacingFactor(x);
+          } },
+        { "--keep-outliers",
+          nullptr,
+          nullptr,
+          "keep every input point in the output and mark the outliers in an Outlier array (by "
+          "default they are removed)",
+          "DropOutliers",
+          nullptr,
+          [](const std::string&, const std::string&, Filter* f, Settings&)
+          { f->DropOutliersOff(); } },
+      } },
+    { "Preliminary surface (Cocone)",
+      {
+        { "--sample-side",
+          nullptr,
+          "inner|outer",
+          "the points on inner or on outer big balls make the preliminary surface",
+          "SampleSide",
+          [](Filter* f) {
+            return Word(f->GetSampleSide(), { "inner", "outer" });
+          },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&) {
+            f->SetSampleSide(Choice(o, v, { "inner", "outer" }));
+          } },
+        { "--cocone-angle",
+          nullptr,
+          "DEG",
+          "Cocone half-angle in degrees; in (0, 90)",
+          "CoconeAngle",
+          [](Filter* f) { return Shown(f->GetCoconeAngle()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double a = Real(o, v);
+            Require(a > 0.0 && a < 90.0, o, v, "in (0, 90)");
+            f->SetCoconeAngle(a);
+          } },
+        { "--maximum-edge-factor",
+          nullptr,
+          "F",
+          "drop triangles whose longest edge exceeds F times the median edge, 0 keeps all; >= 0",
+          "MaximumEdgeFactor",
+          [](Filter* f) { return Shown(f->GetMaximumEdgeFactor()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0, o, v, ">= 0");
+            f->SetMaximumEdgeFactor(x);
+          } },
+      } },
+    { "Smoothing (Delaunay-kernel MLS)",
+      {
+        { "--spread",
+          nullptr,
+          "one-ring|ball",
+          "the spread of a surface vertex: its 1-ring, or every kept point within its spread "
+          "radius",
+          "SpreadMode",
+          [](Filter* f) {
+            return Word(f->GetSpreadMode(), { "one-ring", "ball" });
+          },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&) {
+            f->SetSpreadMode(Choice(o, v, { "one-ring", "ball" }));
+          } },
+        { "--spread-center",
+          nullptr,
+          "point|surface-vertex",
+          "centre of the spread ball of a point that is not a surface vertex",
+          "SpreadCenter",
+          [](Filter* f) {
+            return Word(f->GetSpreadCenter(), { "point", "surface-vertex" });
+          },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&) {
+            f->SetSpreadCenter(Choice(o, v, { "point", "surface-vertex" }));
+          } },
+        { "--kernel",
+          nullptr,
+          "box|gaussian",
+          "MLS weights: 0/1 (the Delaunay kernel) or Gaussian",
+          "Kernel",
+          [](Filter* f) {
+            return Word(f->GetKernel(), { "box", "gaussian" });
+          },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&) {
+            f->SetKernel(Choice(o, v, { "box", "gaussian" }));
+          } },
+        { "--keep-rule",
+          nullptr,
+          "any|nearest",
+          "keep the points within the spread radius of any surface vertex, or of their nearest one",
+          "KeepRule",
+          [](Filter* f) {
+            return Word(f->GetKeepRule(), { "any", "nearest" });
+          },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&) {
+            f->SetKeepRule(Choice(o, v, { "any", "nearest" }));
+          } },
+        { "--degree",
+          nullptr,
+          "0|1|2",
+          "degree of the fitted height polynomial",
+          "PolynomialDegree",
+          [](Filter* f) { return std::to_string(f->GetPolynomialDegree()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetPolynomialDegree(Integer(o, v, 0, 2)); } },
+        { "--passes",
+          nullptr,
+          "N",
+          "MLS passes, each fitting on the previous positions; in [1, 100]",
+          "NumberOfPasses Passes",
+          [](Filter* f) { return std::to_string(f->GetNumberOfPasses()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetNumberOfPasses(Integer(o, v, 1, 100)); } },
+        { "--min-points-quadratic",
+          nullptr,
+          "N",
+          "smallest spread fitted with a quadratic; >= 6",
+          "MinimumPointsQuadratic",
+          [](Filter* f) { return std::to_string(f->GetMinimumPointsQuadratic()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetMinimumPointsQuadratic(Integer(o, v, 6, INT_MAX)); } },
+        { "--min-points-plane",
+          nullptr,
+          "N",
+          "smallest spread fitted with a plane; >= 3",
+          "MinimumPointsPlane",
+          [](Filter* f) { return std::to_string(f->GetMinimumPointsPlane()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetMinimumPointsPlane(Integer(o, v, 3, INT_MAX)); } },
+        { "--radius-clamp",
+          nullptr,
+          "F",
+          "clamp spread radii to F times their median; 0 (off) or >= 1",
+          "RadiusClamp",
+          [](Filter* f) { return Shown(f->GetRadiusClamp()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x == 0.0 || x >= 1.0, o, v, "0 or >= 1");
+            f->SetRadiusClamp(x);
+          } },
+        { "--residual-threshold",
+          nullptr,
+          "F",
+          "remove kept points that moved more than F robust deviations of their spread's "
+          "displacements; 0 (off) or > 0",
+          "ResidualThreshold",
+          [](Filter* f) { return Shown(f->GetResidualThreshold()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0, o, v, ">= 0");
+            f->SetResidualThreshold(x);
+          } },
+      } },
+    { "Other",
+      {
+        { "--threads",
+          nullptr,
+          "N",
+          "threads for the per-point stages, 0 uses every core",
+          "NumberOfThreads",
+          [](Filter* f) { return std::to_string(f->GetNumberOfThreads()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetNumberOfThreads(Integer(o, v, 0, 4096)); } },
+        { "--help",
+          "-h",
+          nullptr,
+          "print this help and exit",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string&, Filter*, Settings& s) { s.Help = true; } },
+        { "--version",
+          nullptr,
+          nullptr,
+          "print the version and exit",
+          nullptr,
+          nullptr,
+          [](const std::string&, const std::string&, Filter*, Settings& s) { s.Version = true; } },
+      } },
+  };
+  return groups;
+}
+
+const Option* Find(const std::string& name)
+{
+  for (const Group& group : Groups())
+  {
+    for (const Option& option : group.Options)
+    {
+      if (name == option.Name || (option.Short && name == option.Short))
+      {
+        return &option;
+      }
+    }
+  }
+  return nullptr;
+}
+
+void Wrap(std::ostringstream& out, const std::string& head, const std::string& text)
+{
+  constexpr std::size_t indent = 34;
+  constexpr std::size_t width = 100;
+  std::string line = head;
+  if (line.size() + 1 >= indent)
+  {
+    out << line << "\n";
+    line.clear();
+  }
+  line.resize(indent, ' ');
+  std::istringstream words(text);
+  std::string word;
+  bool first = true;
+  while (words >> word)
+  {
+    if (!first && line.size() + 1 + word.size() > width)
+    {
+      out << line << "\n";
+      line.assign(indent, ' ');
+      first = true;
+    }
+    line += (first ? "" : " ") + word;
+    first = false;
+  }
+  out << line << "\n";
+}
+
+bool ContainsWord(const std::string& text, const std::string& word)
+{
+  std::size_t at = text.find(word);
+  while (at != std::string::npos)
+  {
+    const bool before = at == 0 || !std::isalnum(static_cast<unsigned char>(text[at - 1]));
+    const std::size_t after = at + word.size();
+    const bool behind =
+      after == text.size() || !std::isalnum(static_cast<unsigned char>(text[after]));
+    if (before && behind)
+    {
+      return true;
+    }
+    at = text.find(word, at + 1);
+  }
+  return false;
+}
+} // namespace
+
+void ParseCommandLine(int argc,
+  const char* const* argv,
+  vtkDelaunayMLSSmoothing* filter,
+  Settings& settings)
+{
+  // --help and --version answer whatever else is wrong with the line.
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string argument = argv[i];
+    if (argument == "--")
+    {
+      break;
+    }
+    settings.Help = settings.Help || argument == "--help" || argument == "-h";
+    settings.Version = settings.Version || argument == "--version";
+  }
+  if (settings.Help || settings.Version)
+  {
+    return;
+  }
+
+  bool optionsEnded = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string argument = argv[i];
+    if (!optionsEnded && argument == "--")
+    {
+      optionsEnded = true;
+      continue;
+    }
+    if (optionsEnded || argument.size() < 2 || argument[0] != '-')
+    {
+      if (!settings.Input.empty())
+      {
+        throw UsageError("more than one input file: " + Quote(settings.Input, 1000) + " and " +
+          Quote(argument, 1000));
+      }
+      settings.Input = argument;
+      continue;
+    }
+    std::string name = argument;
+    std::string value;
+    bool inlineValue = false;
+    const std::size_t equals = argument.find('=');
+    if (argument.compare(0, 2, "--") == 0 && equals != std::string::npos)
+    {
+      name = argument.substr(0, equals);
+      value = argument.substr(equals + 1);
+      inlineValue = true;
+    }
+    const Option* option = Find(name);
+    if (!option)
+    {
+      throw UsageError("unknown option " + Quote(name));
+    }
+    if (option->Value && !inlineValue)
+    {
+      if (i + 1 >= argc)
+      {
+        throw UsageError(name + ": needs a value (" + option->Value + ")");
+      }
+      value = argv[++i];
+    }
+    else if (!option->Value && inlineValue)
+    {
+      throw UsageError(name + ": takes no value");
+    }
+    option->Set(name, value, filter, settings);
+  }
+  if (settings.Input.empty())
+  {
+    throw UsageError("no input file given");
+  }
+  if (settings.Output.empty())
+  {
+    throw UsageError("no output file given (-o OUTPUT)");
+  }
+}
+
+std::string Usage()
+{
+  vtkNew<vtkDelaunayMLSSmoothing> defaults;
+  std::ostringstream out;
+  out << "usage: delaunaymls INPUT -o OUTPUT [options]\n\n"
+         "Cleans and smooths a noisy point cloud: big Delaunay balls find the outliers and a\n"
+         "preliminary surface, then every kept point is projected onto a Delaunay-kernel MLS\n"
+         "surface (Dey, Goswami and Sun).\n\n"
+         "Formats, by extension (case-insensitive):\n"
+         "  read   .ply (ASCII or binary), .xyz .txt .csv (x y z [more columns]), .vtp, .vtk\n"
+         "  write  .ply (binary little-endian), .vtp, .vtk, .xyz .txt (x y z [nx ny nz]), .csv\n"
+         "Outputs are written to temporary files and moved into place only on success.\n";
+  for (const Group& group : Groups())
+  {
+    out << "\n" << group.Title << ":\n";
+    for (const Option& option : group.Options)
+    {
+      std::string head = "  ";
+      if (option.Short)
+      {
+        head += std::string(option.Short) + ", ";
+      }
+      head += option.Name;
+      if (option.Value)
+      {
+        head += std::string(" ") + option.Value;
+      }
+      std::string help = option.Help;
+      if (option.Shown)
+      {
+        help += " (default " + option.Shown(defaults) + ")";
+      }
+      Wrap(out, head, help);
+    }
+  }
+  out << "\nExit status: 0 on success, 1 when the work failed, 2 for a bad command line.\n";
+  return out.str();
+}
+
+std::string WithOptionName(const std::string& message)
+{
+  for (const Group& group : Groups())
+  {
+    for (const Option& option : group.Options)
+    {
+      if (!option.Parameters)
+      {
+        continue;
+      }
+      std::istringstream words(option.Parameters);
+      std::string word;
+      while (words >> word)
+      {
+        if (ContainsWord(message, word))
+        {
+          return message + " (option " + option.Name + ")";
+        }
+      }
+    }
+  }
+  return message;
+}
+} // namespace dmlscli
