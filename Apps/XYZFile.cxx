@@ -149,6 +149,11 @@ vtkSmartPointer<vtkPolyData> ReadXYZ(const std::string& path)
 
   while (file.ReadLine(line, MaximumLineBytes))
   {
+    // Spreadsheet programs start UTF-8 text with a byte order mark.
+    if (file.GetLineNumber() == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0)
+    {
+      line.erase(0, 3);
+    }
     if (IsBinary(line))
     {
       throw Error(AtLine(file) + "binary bytes: not a text point cloud");

@@ -156,6 +156,7 @@ delaunaymls_cli_assert(read.ply-properties read "" array "${_cli_data}/cloud_be.
   Normals:3 Colors:3 intensity:1 confidence:1 label:1)
 delaunaymls_cli_assert(read.csv read "" same-points "${_cli_data}/cloud.csv" "${_cli_data}/cloud_le.ply")
 delaunaymls_cli_assert(read.csv-columns read "" array "${_cli_data}/cloud.csv" intensity:1)
+delaunaymls_cli_assert(read.csv-byte-order-mark read "" points "${_cli_data}/bom.csv" 4)
 delaunaymls_cli_assert(read.legacy-vtk read "" same-points "${_cli_data}/cloud.vtk"
   "${_cli_data}/cloud_le.ply")
 delaunaymls_cli_assert(read.roundtrip-ply read "" roundtrip "${_cli_data}/cloud_be.ply" .ply)

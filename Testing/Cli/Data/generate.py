@@ -114,6 +114,8 @@ with open("cloud_nan.xyz", "w") as f:
             f.write("0.5 inf 0.5\n")
         else:
             f.write("%r %r %r\n" % (row["x"], row["y"], row["z"]))
+# A byte order mark, as spreadsheet programs write, and Windows line ends.
+write("bom.csv", b"\xef\xbb\xbfx,y,z\r\n0,0,0\r\n1,0,0\r\n0,1,0\r\n0,0,1\r\n")
 with open("plane.xyz", "w") as f:
     for i in range(15):
         for j in range(15):
