@@ -44,6 +44,9 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "k", [](auto& q, double x) { q.Classifier.KNeighbors = static_cast<int>(x); } },
       { "rule",
         [](auto& q, double x) { q.Classifier.Rule = static_cast<dmls::BigBallRule>(x != 0); } },
+      { "labeling",
+        [](auto& q, double x)
+        { q.Classifier.Labeling = static_cast<dmls::LabelingMethod>(x != 0); } },
       { "thetaff", [](auto& q, double x) { q.Classifier.ThetaFF = x; } },
       { "thetaif", [](auto& q, double x) { q.Classifier.ThetaIF = x; } },
       { "sparse", [](auto& q, double x) { q.Classifier.TraverseSparseCells = x != 0; } },

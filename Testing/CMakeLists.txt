@@ -19,4 +19,11 @@ add_subdirectory(Cli)
 if (DELAUNAYMLS_USE_PARAVIEW)
   add_subdirectory(Python)
   add_subdirectory(GUI)
+elseif (DELAUNAYMLS_WRAP_PYTHON)
+  # The Python package on a plain VTK: its vtkmodules come with that VTK.
+  get_filename_component(_dmls_vtk_prefix "${VTK_DIR}/../../../.." ABSOLUTE)
+  add_test(NAME python.plain_vtk.smooth_sphere
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/PythonVTK/TestSmoothSphere.py")
+  set_tests_properties(python.plain_vtk.smooth_sphere PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${DELAUNAYMLS_PYTHON_DESTINATION}:${_dmls_vtk_prefix}/lib/python3/dist-packages;LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}:${_dmls_vtk_prefix}/lib/x86_64-linux-gnu")
 endif ()

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <queue>
 #include <sstream>
 
 namespace dmls
@@ -195,45 +196,218 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   };
 
   std::vector<std::uint8_t> outer(cellCount, 0);
-  std::deque<std::size_t> queue;
-  for (std::size_t c = 0; c < cellCount; ++c)
+  if (parameters.Labeling == LabelingMethod::Walk)
   {
-    if (!traversable(c))
+    std::deque<std::size_t> queue;
+    for (std::size_t c = 0; c < cellCount; ++c)
     {
-      continue;
-    }
-    for (int i = 0; i < 4; ++i)
-    {
-      if (triangulation.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
-      {
-        outer[c] = 1;
-        queue.push_back(c);
-        break;
-      }
-    }
-  }
-  result.SeedCount = queue.size();
-  std::size_t visited = 0;
-  while (!queue.empty())
-  {
-    const std::size_t c = queue.front();
-    queue.pop_front();
-    if ((++visited & 0xffff) == 0)
-    {
-      Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
-    }
-    for (int i = 0; i < 4; ++i)
-    {
-      const auto neighbor = cells[c]->neighbor(i);
-      const std::int64_t t = neighbor->info();
-      if (t < 0 || outer[t] || !traversable(t))
+      if (!traversable(c))
       {
         continue;
       }
-      if (deepFiniteFinite(c, static_cast<std::size_t>(t)))
+      for (int i = 0; i < 4; ++i)
       {
-        outer[t] = 1;
-        queue.push_back(static_cast<std::size_t>(t));
+        if (triangulation.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
+        {
+          outer[c] = 1;
+          queue.push_back(c);
+          break;
+        }
+      }
+    }
+    result.SeedCount = queue.size();
+    std::size_t visited = 0;
+    while (!queue.empty())
+    {
+      const std::size_t c = queue.front();
+      queue.pop_front();
+      if ((++visited & 0xffff) == 0)
+      {
+        Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        const std::int64_t t = cells[c]->neighbor(i)->info();
+        if (t < 0 || outer[t] || !traversable(t))
+        {
+          continue;
+        }
+        if (deepFiniteFinite(c, static_cast<std::size_t>(t)))
+        {
+          outer[t] = 1;
+          queue.push_back(static_cast<std::size_t>(t));
+        }
+      }
+    }
+  }
+  else
+  {
+    // Confidences in [0,1] that a ball is inside / outside, propagated greedily
+    // from the most certain ball: a deep intersection (cos > 0) says "same side"
+    // with confidence cos, a shallow one says "other side" with -cos; the two
+    // polar balls of a point (its largest ball and the largest one pointing the
+    // other way) lie on opposite sides.
+    auto cosine = [&](std::size_t a, std::size_t b)
+    {
+      const double ra = radii[a], rb = radii[b];
+      const double value =
+        (ra * ra + rb * rb - SquaredDistance(centers[a], centers[b])) / (2.0 * ra * rb);
+      return std::max(-1.0, std::min(1.0, value));
+    };
+    std::vector<double> inside(cellCount, 0.0), outside(cellCount, 0.0);
+    std::vector<std::uint8_t> labelled(cellCount, 0);
+    using Entry =
+      std::pair<double, std::pair<std::int64_t, std::uint8_t>>; // (confidence, (-cell, outer))
+    std::priority_queue<Entry> heap;
+    auto offer = [&](std::size_t c, bool toOuter, double confidence)
+    {
+      double& current = toOuter ? outside[c] : inside[c];
+      if (!labelled[c] && confidence > current)
+      {
+        current = confidence;
+        heap.push({ confidence, { -static_cast<std::int64_t>(c), toOuter ? 1 : 0 } });
+      }
+    };
+    // Hull facets: a ball bulging out of the hull (centre beyond the facet) is
+    // outer with confidence cos = h / R; one whose centre stays inside is inner.
+    for (std::size_t c = 0; c < cellCount; ++c)
+    {
+      if (!traversable(c))
+      {
+        continue;
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        if (!triangulation.is_infinite(cells[c]->neighbor(i)))
+        {
+          continue;
+        }
+        ++result.SeedCount;
+        const Vec3 normal = cgal::FacetNormalAwayFrom(cells[c], i);
+        const auto f = cgal::SortedFacet(cells[c], i);
+        const Vec3 facetCenter =
+          cgal::ToVec(CGAL::circumcenter(f[0]->point(), f[1]->point(), f[2]->point()));
+        const double h = Dot(centers[c] - facetCenter, normal) / radii[c];
+        if (!big[c] || h > 0.0)
+        {
+          offer(c, true, big[c] ? std::min(1.0, h) : 1.0);
+        }
+        else
+        {
+          offer(c, false, std::min(1.0, -h));
+        }
+      }
+    }
+    // Polar pairs per point, among the traversable cells around it.
+    std::vector<std::int64_t> firstPole(n, -1), secondPole(n, -1);
+    for (std::size_t c = 0; c < cellCount; ++c)
+    {
+      if (!traversable(c))
+      {
+        continue;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        const std::uint32_t v = cells[c]->vertex(k)->info();
+        if (firstPole[v] < 0 || radii[c] > radii[firstPole[v]])
+        {
+          firstPole[v] = static_cast<std::int64_t>(c);
+        }
+      }
+    }
+    for (std::size_t c = 0; c < cellCount; ++c)
+    {
+      if (!traversable(c))
+      {
+        continue;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        const std::uint32_t v = cells[c]->vertex(k)->info();
+        const std::int64_t p = firstPole[v];
+        if (p < 0 || static_cast<std::size_t>(p) == c ||
+          Dot(centers[c] - points[v], centers[p] - points[v]) >= 0.0)
+        {
+          continue;
+        }
+        if (secondPole[v] < 0 || radii[c] > radii[secondPole[v]])
+        {
+          secondPole[v] = static_cast<std::int64_t>(c);
+        }
+      }
+    }
+    // Cell -> points whose polar pair it belongs to (CSR).
+    std::vector<std::size_t> poleOffset(cellCount + 1, 0);
+    for (std::uint32_t v = 0; v < n; ++v)
+    {
+      if (secondPole[v] >= 0)
+      {
+        ++poleOffset[firstPole[v] + 1];
+        ++poleOffset[secondPole[v] + 1];
+      }
+    }
+    for (std::size_t c = 0; c < cellCount; ++c)
+    {
+      poleOffset[c + 1] += poleOffset[c];
+    }
+    std::vector<std::uint32_t> polePoints(poleOffset[cellCount]);
+    std::vector<std::size_t> fill(poleOffset.begin(), poleOffset.end() - 1);
+    for (std::uint32_t v = 0; v < n; ++v)
+    {
+      if (secondPole[v] >= 0)
+      {
+        polePoints[fill[firstPole[v]]++] = v;
+        polePoints[fill[secondPole[v]]++] = v;
+      }
+    }
+    std::size_t visited = 0;
+    while (!heap.empty())
+    {
+      const Entry top = heap.top();
+      heap.pop();
+      const std::size_t c = static_cast<std::size_t>(-top.second.first);
+      const bool isOuter = top.second.second != 0;
+      if (labelled[c] || top.first < (isOuter ? outside[c] : inside[c]))
+      {
+        continue;
+      }
+      if ((isOuter ? outside[c] : inside[c]) < (isOuter ? inside[c] : outside[c]))
+      {
+        continue; // the other side is more certain; its entry comes first
+      }
+      labelled[c] = 1;
+      outer[c] = isOuter ? 1 : 0;
+      const double confidence = top.first;
+      if ((++visited & 0xffff) == 0)
+      {
+        Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        const std::int64_t t = cells[c]->neighbor(i)->info();
+        if (t < 0 || labelled[t] || !traversable(t))
+        {
+          continue;
+        }
+        const double w = cosine(c, static_cast<std::size_t>(t));
+        offer(static_cast<std::size_t>(t), w > 0.0 ? isOuter : !isOuter, confidence * std::abs(w));
+      }
+      for (std::size_t k = poleOffset[c]; k < poleOffset[c + 1]; ++k)
+      {
+        const std::uint32_t v = polePoints[k];
+        const std::size_t partner = static_cast<std::size_t>(
+          firstPole[v] == static_cast<std::int64_t>(c) ? secondPole[v] : firstPole[v]);
+        const Vec3 a = centers[c] - points[v], b = centers[partner] - points[v];
+        const double w = -Dot(a, b) / (Norm(a) * Norm(b));
+        offer(partner, !isOuter, confidence * w);
+      }
+    }
+    // Balls no confidence reached stay outer: they never feed the surface sample.
+    for (std::size_t c = 0; c < cellCount; ++c)
+    {
+      if (traversable(c) && !labelled[c])
+      {
+        outer[c] = 1;
       }
     }
   }

@@ -24,8 +24,21 @@ enum class BigBallRule : std::uint8_t
   AnyVertex = 1    // R > rho * lambda(p) for at least one vertex (the authors' code)
 };
 
+enum class LabelingMethod : std::uint8_t
+{
+  Walk = 0,      // the paper: outer = reached from infinity through deep intersections
+  Confidence = 1 // every big ball labelled by propagated in/out confidences
+};
+
 struct ClassifierParameters
 {
+  /**
+   * How big balls are split into inner and outer. Walk leaves every big ball
+   * the walk does not reach inner; Confidence also uses shallow intersections
+   * (balls across the surface) and the two polar balls of each point, which
+   * lie on opposite sides, so unreached outer balls are recognised.
+   */
+  LabelingMethod Labeling = LabelingMethod::Walk;
   double Rho = 1.5;
   int KNeighbors = 5;
   BigBallRule Rule = BigBallRule::AllVertices;
