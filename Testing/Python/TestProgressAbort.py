@@ -10,7 +10,8 @@ on PYTHONPATH:
 
 On a noisy torus of about 100K points (1% outliers):
 - a full run of each filter emits ProgressEvents whose values never decrease,
-  take many distinct values inside (0, 1) and end at 1;
+  take many distinct values inside (0, 1) and end at 1, with no long silence
+  between two events;
 - setting AbortExecute from a progress observer once progress passes 0.3 makes
   Update return quickly, with outputs that are empty or valid polydata;
 - after resetting AbortExecute the same filter runs to completion again.
@@ -34,7 +35,13 @@ from vtkmodules.vtkCommonCore import vtkCommand  # noqa: E402
 MIN_DISTINCT_VALUES = 20  # distinct progress values inside (0, 1) per full run
 ABORT_AT = 0.3
 MAX_ABORT_LATENCY = 2.0  # seconds between the abort request and Update returning
-MAX_SILENCE = 2.0  # longest time between two progress events (bounds the abort latency)
+# Longest wall time between two progress events, which bounds the latency of an
+# abort requested from elsewhere: at most MAX_SILENCE seconds, or a quarter of
+# the run on a loaded machine. Measured on 2 cores: 0.6-0.9 s alone (after the
+# triangulation at 0.065, or in the final reconstruction after 0.85), 2.4 s of
+# a 14.9 s run with a load of 4.
+MAX_SILENCE = 2.0
+MAX_SILENCE_SHARE = 0.25
 
 checker = dmls_testing.Checker("TestProgressAbort")
 
@@ -86,8 +93,9 @@ def full_run(name, algorithm):
                   "%s progress passes through >= %d distinct values in (0,1) (saw %d)"
                   % (name, MIN_DISTINCT_VALUES, len(inside)))
     checker.check(bool(values) and values[-1] == 1.0, "%s progress ends at 1" % name)
-    checker.check(silence <= MAX_SILENCE, "%s reports progress at least every %.1f s (longest silence %.2f s)"
-                  % (name, MAX_SILENCE, silence))
+    allowed = max(MAX_SILENCE, MAX_SILENCE_SHARE * (end - start))
+    checker.check(silence <= allowed, "%s reports progress at least every %.1f s (longest silence %.2f s)"
+                  % (name, allowed, silence))
 
 
 def aborted_run(name, algorithm, reference_counts, abort_at=ABORT_AT):
