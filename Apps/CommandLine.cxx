@@ -276,6 +276,18 @@ const std::vector<Group>& Groups()
             Require(x >= 1.0, o, v, ">= 1");
             f->SetOutlierSpacingFactor(x);
           } },
+        { "--labeling",
+          nullptr,
+          "walk|confidence",
+          "how big balls are split into inner and outer: the walk from the outside (the paper) or "
+          "propagated in/out confidences (removes clustered outliers, loses thin parts)",
+          "Labeling",
+          [](Filter* f) {
+            return Word(f->GetLabeling(), { "walk", "confidence" });
+          },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&) {
+            f->SetLabeling(Choice(o, v, { "walk", "confidence" }));
+          } },
         { "--keep-outliers",
           nullptr,
           nullptr,
@@ -323,6 +335,45 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0, o, v, ">= 0");
             f->SetMaximumEdgeFactor(x);
           } },
+        { "--sparse-sample-factor",
+          nullptr,
+          "F",
+          "leave out of the surface sample points whose spacing exceeds F times the median, 0 = "
+          "off; 0 or >= 1",
+          "SparseSampleFactor",
+          [](Filter* f) { return Shown(f->GetSparseSampleFactor()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x == 0.0 || x >= 1.0, o, v, "0 or >= 1");
+            f->SetSparseSampleFactor(x);
+          } },
+        { "--edge-spacing-factor",
+          nullptr,
+          "F",
+          "drop triangles with an edge longer than F times the smaller spacing of its ends, 0 = "
+          "off; >= 0",
+          "EdgeSpacingFactor",
+          [](Filter* f) { return Shown(f->GetEdgeSpacingFactor()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0, o, v, ">= 0");
+            f->SetEdgeSpacingFactor(x);
+          } },
+        { "--minimum-component-fraction",
+          nullptr,
+          "F",
+          "drop surface pieces with fewer vertices than F times the largest piece, 0 = off; in "
+          "[0, 1]",
+          "MinimumComponentFraction",
+          [](Filter* f) { return Shown(f->GetMinimumComponentFraction()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 1.0, o, v, "in [0, 1]");
+            f->SetMinimumComponentFraction(x);
+          } },
       } },
     { "Smoothing (Delaunay-kernel MLS)",
       {
@@ -337,6 +388,18 @@ const std::vector<Group>& Groups()
           },
           [](const std::string& o, const std::string& v, Filter* f, Settings&) {
             f->SetSpreadMode(Choice(o, v, { "one-ring", "ball" }));
+          } },
+        { "--spread-scale",
+          nullptr,
+          "F",
+          "multiply spread radii by F for ball spreads; in [0.25, 10]",
+          "SpreadScale",
+          [](Filter* f) { return Shown(f->GetSpreadScale()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.25 && x <= 10.0, o, v, "in [0.25, 10]");
+            f->SetSpreadScale(x);
           } },
         { "--spread-center",
           nullptr,

@@ -47,6 +47,7 @@ int vtkDelaunayBigBallClassifier::RequestData(vtkInformation*,
   parameters.ThetaIF = this->ThetaIF;
   parameters.TraverseSparseCells = this->TraverseSparseCells;
   parameters.OutlierSpacingFactor = this->OutlierSpacingFactor;
+  parameters.Labeling = static_cast<dmls::LabelingMethod>(this->Labeling != 0);
   parameters.Threads = this->NumberOfThreads;
   try
   {
@@ -88,6 +89,7 @@ void vtkDelaunayBigBallClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ThetaIF: " << this->ThetaIF << "\n";
   os << indent << "TraverseSparseCells: " << (this->TraverseSparseCells ? "On" : "Off") << "\n";
   os << indent << "OutlierSpacingFactor: " << this->OutlierSpacingFactor << "\n";
+  os << indent << "Labeling: " << (this->Labeling == 0 ? "Walk" : "Confidence") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "NumberOfInnerBalls: " << this->NumberOfInnerBalls << "\n";
   os << indent << "NumberOfOuterBalls: " << this->NumberOfOuterBalls << "\n";

@@ -77,6 +77,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * How big balls are split into inner and outer: WALK (0, default, the paper)
+   * marks outer the balls reached from outside through deep intersections;
+   * CONFIDENCE (1) propagates in/out confidences across deep and shallow
+   * intersections and polar pairs. CONFIDENCE removes most clustered outliers
+   * but loses thin parts whose inner balls are small (see the README).
+   */
+  vtkSetMacro(Labeling, int);
+  vtkGetMacro(Labeling, int);
+  ///@}
+
+  ///@{
   /** Threads (0 = every core, default). */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
@@ -103,6 +115,7 @@ protected:
   double ThetaIF = 5.0;
   bool TraverseSparseCells = true;
   double OutlierSpacingFactor = 3.0;
+  int Labeling = 0;
   int NumberOfThreads = 0;
   vtkIdType NumberOfInnerBalls = 0;
   vtkIdType NumberOfOuterBalls = 0;

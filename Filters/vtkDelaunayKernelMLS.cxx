@@ -66,6 +66,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.RadiusClamp = this->RadiusClamp;
   parameters.ResidualThreshold = this->ResidualThreshold;
   parameters.DropOutliers = this->DropOutliers;
+  parameters.SpreadScale = this->SpreadScale;
   parameters.Threads = this->NumberOfThreads;
 
   const std::vector<double> xyz = conversion::Coordinates(input);
@@ -202,5 +203,6 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";
+  os << indent << "SpreadScale: " << this->SpreadScale << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -106,6 +106,12 @@ public:
   ///@}
 
   ///@{
+  /** Multiply spread radii by this factor for ball spreads (default 1, in [0.25, 10]). */
+  vtkSetMacro(SpreadScale, double);
+  vtkGetMacro(SpreadScale, double);
+  ///@}
+
+  ///@{
   /** Threads (0 = every core, default). */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
@@ -129,6 +135,7 @@ protected:
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
   bool DropOutliers = true;
+  double SpreadScale = 1.0;
   int NumberOfThreads = 0;
 
 private:

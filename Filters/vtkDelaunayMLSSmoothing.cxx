@@ -54,15 +54,20 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Classifier.ThetaIF = this->ThetaIF;
   parameters.Classifier.TraverseSparseCells = this->TraverseSparseCells;
   parameters.Classifier.OutlierSpacingFactor = this->OutlierSpacingFactor;
+  parameters.Classifier.Labeling = static_cast<dmls::LabelingMethod>(this->Labeling != 0);
   parameters.Classifier.Threads = this->NumberOfThreads;
   parameters.Side = static_cast<dmls::SampleSide>(this->SampleSide != 0);
   parameters.Cocone.CoconeAngle = this->CoconeAngle;
   parameters.Cocone.MaximumEdgeFactor = this->MaximumEdgeFactor;
+  parameters.Cocone.SparseSampleFactor = this->SparseSampleFactor;
+  parameters.Cocone.EdgeSpacingFactor = this->EdgeSpacingFactor;
+  parameters.Cocone.MinimumComponentFraction = this->MinimumComponentFraction;
   parameters.Cocone.Threads = this->NumberOfThreads;
   parameters.Mls.Spread = static_cast<dmls::SpreadMode>(this->SpreadMode != 0);
   parameters.Mls.Center = static_cast<dmls::SpreadCenter>(this->SpreadCenter != 0);
   parameters.Mls.Kernel = static_cast<dmls::KernelShape>(this->Kernel != 0);
   parameters.Mls.Keep = static_cast<dmls::KeepRule>(this->KeepRule != 0);
+  parameters.Mls.SpreadScale = this->SpreadScale;
   parameters.Mls.PolynomialDegree = this->PolynomialDegree;
   parameters.Mls.Passes = this->NumberOfPasses;
   parameters.Mls.MinimumPointsQuadratic = this->MinimumPointsQuadratic;
@@ -161,6 +166,11 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ThetaIF: " << this->ThetaIF << "\n";
   os << indent << "TraverseSparseCells: " << (this->TraverseSparseCells ? "On" : "Off") << "\n";
   os << indent << "OutlierSpacingFactor: " << this->OutlierSpacingFactor << "\n";
+  os << indent << "Labeling: " << (this->Labeling == 0 ? "Walk" : "Confidence") << "\n";
+  os << indent << "SparseSampleFactor: " << this->SparseSampleFactor << "\n";
+  os << indent << "EdgeSpacingFactor: " << this->EdgeSpacingFactor << "\n";
+  os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
+  os << indent << "SpreadScale: " << this->SpreadScale << "\n";
   os << indent << "SampleSide: " << (this->SampleSide == INNER_BALLS ? "InnerBalls" : "OuterBalls")
      << "\n";
   os << indent << "CoconeAngle: " << this->CoconeAngle << "\n";

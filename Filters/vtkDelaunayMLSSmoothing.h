@@ -149,6 +149,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * How big balls are split into inner and outer: WALK (0, default, the paper)
+   * marks outer the balls reached from outside through deep intersections;
+   * CONFIDENCE (1) propagates in/out confidences across deep and shallow
+   * intersections and polar pairs. CONFIDENCE removes most clustered outliers
+   * but loses thin parts whose inner balls are small (see the README).
+   */
+  vtkSetMacro(Labeling, int);
+  vtkGetMacro(Labeling, int);
+  ///@}
+
+  ///@{
   /** Sample of the preliminary surface: points on inner (default) or outer big balls. */
   vtkSetMacro(SampleSide, int);
   vtkGetMacro(SampleSide, int);
@@ -171,11 +183,34 @@ public:
 
   ///@{
   /**
+   * Preliminary-surface pruning: sample points whose mean neighbour distance
+   * exceeds SparseSampleFactor times the median are left out (default 3, 0 = off);
+   * triangles with an edge longer than EdgeSpacingFactor times the smaller
+   * spacing of its ends are dropped (default 3, 0 = off); pieces with fewer
+   * vertices than MinimumComponentFraction of the largest are dropped
+   * (default 0.05, 0 = off).
+   */
+  vtkSetMacro(SparseSampleFactor, double);
+  vtkGetMacro(SparseSampleFactor, double);
+  vtkSetMacro(EdgeSpacingFactor, double);
+  vtkGetMacro(EdgeSpacingFactor, double);
+  vtkSetMacro(MinimumComponentFraction, double);
+  vtkGetMacro(MinimumComponentFraction, double);
+  ///@}
+
+  ///@{
+  /**
    * Spread of a surface vertex: its 1-ring (ONE_RING, the paper's literal
    * reading) or every kept point within its spread radius (BALL, default).
    */
   vtkSetMacro(SpreadMode, int);
   vtkGetMacro(SpreadMode, int);
+  ///@}
+
+  ///@{
+  /** Multiply spread radii by this factor for ball spreads (default 1, in [0.25, 10]). */
+  vtkSetMacro(SpreadScale, double);
+  vtkGetMacro(SpreadScale, double);
   ///@}
 
   ///@{
@@ -285,7 +320,12 @@ protected:
   double ThetaIF = 5.0;
   bool TraverseSparseCells = true;
   double OutlierSpacingFactor = 3.0;
+  int Labeling = 0;
   int SampleSide = INNER_BALLS;
+  double SparseSampleFactor = 3.0;
+  double EdgeSpacingFactor = 3.0;
+  double MinimumComponentFraction = 0.05;
+  double SpreadScale = 1.0;
   double CoconeAngle = 22.5;
   double MaximumEdgeFactor = 0.0;
   int SpreadMode = BALL;

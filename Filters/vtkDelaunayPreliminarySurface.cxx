@@ -47,6 +47,9 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
   dmls::CoconeParameters parameters;
   parameters.CoconeAngle = this->CoconeAngle;
   parameters.MaximumEdgeFactor = this->MaximumEdgeFactor;
+  parameters.SparseSampleFactor = this->SparseSampleFactor;
+  parameters.EdgeSpacingFactor = this->EdgeSpacingFactor;
+  parameters.MinimumComponentFraction = this->MinimumComponentFraction;
   parameters.Threads = this->NumberOfThreads;
   try
   {
@@ -116,5 +119,8 @@ void vtkDelaunayPreliminarySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleSide: " << (this->SampleSide == 0 ? "InnerBalls" : "OuterBalls") << "\n";
   os << indent << "CoconeAngle: " << this->CoconeAngle << "\n";
   os << indent << "MaximumEdgeFactor: " << this->MaximumEdgeFactor << "\n";
+  os << indent << "SparseSampleFactor: " << this->SparseSampleFactor << "\n";
+  os << indent << "EdgeSpacingFactor: " << this->EdgeSpacingFactor << "\n";
+  os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

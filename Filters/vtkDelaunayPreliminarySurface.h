@@ -67,6 +67,23 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Preliminary-surface pruning: sample points whose mean neighbour distance
+   * exceeds SparseSampleFactor times the median are left out (default 3, 0 = off);
+   * triangles with an edge longer than EdgeSpacingFactor times the smaller
+   * spacing of its ends are dropped (default 3, 0 = off); pieces with fewer
+   * vertices than MinimumComponentFraction of the largest are dropped
+   * (default 0.05, 0 = off).
+   */
+  vtkSetMacro(SparseSampleFactor, double);
+  vtkGetMacro(SparseSampleFactor, double);
+  vtkSetMacro(EdgeSpacingFactor, double);
+  vtkGetMacro(EdgeSpacingFactor, double);
+  vtkSetMacro(MinimumComponentFraction, double);
+  vtkGetMacro(MinimumComponentFraction, double);
+  ///@}
+
+  ///@{
   /** Threads (0 = every core, default). */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
@@ -83,6 +100,9 @@ protected:
   int SampleSide = 0;
   double CoconeAngle = 22.5;
   double MaximumEdgeFactor = 0.0;
+  double SparseSampleFactor = 3.0;
+  double EdgeSpacingFactor = 3.0;
+  double MinimumComponentFraction = 0.05;
   int NumberOfThreads = 0;
 
 private:

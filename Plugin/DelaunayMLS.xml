@@ -57,6 +57,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="1" max="100"/>
         <Documentation>A point is sparse when its mean neighbour distance exceeds this multiple of the median (default 3).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Labeling" command="SetLabeling" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Walk"/><Entry value="1" text="Confidence"/></EnumerationDomain>
+        <Documentation>How big balls are split into inner and outer. Walk (default, the paper): outer balls are those reached from outside through deep intersections. Confidence: in/out confidences propagated across deep and shallow intersections and the two polar balls of each point; it removes most clustered outliers but loses thin parts whose inner balls are small.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SampleSide" command="SetSampleSide" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum"><Entry value="0" text="Inner Balls"/><Entry value="1" text="Outer Balls"/></EnumerationDomain>
         <Documentation>Points the preliminary surface is built from: those on inner big balls (default, the paper) or on outer ones (the authors' code). Open scans have no inner balls; the outer sample is then used with a warning.</Documentation>
@@ -69,10 +73,26 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Drop preliminary-surface triangles whose longest edge exceeds this multiple of the median (0 keeps all, the default).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SparseSampleFactor" command="SetSparseSampleFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Leave out of the preliminary surface the sample points whose mean neighbour distance within the sample exceeds this multiple of the median (default 3; 0 = off). Removes stray points that reached the sample.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EdgeSpacingFactor" command="SetEdgeSpacingFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Drop preliminary-surface triangles with an edge longer than this multiple of the smaller mean neighbour distance of its two ends (default 3; 0 = off).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumComponentFraction" command="SetMinimumComponentFraction" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Drop connected pieces of the preliminary surface with fewer vertices than this share of the largest piece (default 0.05; 0 = off). Lower it when the cloud holds several objects of very different sizes.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SpreadMode" command="SetSpreadMode" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum"><Entry value="0" text="One Ring"/><Entry value="1" text="Ball"/></EnumerationDomain>
         <Documentation>Spread of a surface vertex: Ball (default) uses every kept point within its spread radius; One Ring uses its neighbours on the preliminary surface (the paper's literal reading, which smooths little: about 7 points for a 6-coefficient quadratic).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SpreadScale" command="SetSpreadScale" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.25" max="10"/>
+        <Documentation>Multiply the spread radius by this factor when collecting ball spreads (default 1: the Delaunay radius itself; larger values smooth more and blur curved parts).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SpreadCenter" command="SetSpreadCenter" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum"><Entry value="0" text="At Point"/><Entry value="1" text="At Surface Vertex"/></EnumerationDomain>
         <Documentation>Centre of the spread ball of a point that is not a surface vertex: the point itself (default) or its nearest surface vertex.</Documentation>
@@ -129,13 +149,14 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       <PropertyGroup label="Big Delaunay Balls">
         <Property name="Rho"/><Property name="KNeighbors"/><Property name="BigBallRule"/>
         <Property name="ThetaFF"/><Property name="ThetaIF"/><Property name="TraverseSparseCells"/>
-        <Property name="OutlierSpacingFactor"/>
+        <Property name="OutlierSpacingFactor"/><Property name="Labeling"/>
       </PropertyGroup>
       <PropertyGroup label="Preliminary Surface">
         <Property name="SampleSide"/><Property name="CoconeAngle"/><Property name="MaximumEdgeFactor"/>
+        <Property name="SparseSampleFactor"/><Property name="EdgeSpacingFactor"/><Property name="MinimumComponentFraction"/>
       </PropertyGroup>
       <PropertyGroup label="Delaunay-Kernel MLS">
-        <Property name="SpreadMode"/><Property name="SpreadCenter"/><Property name="Kernel"/>
+        <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
         <Property name="RadiusClamp"/><Property name="ResidualThreshold"/>
@@ -198,6 +219,10 @@ threshold BallLabel = 2 to see the inner balls (the paper's Fig. 1).
         <DoubleRangeDomain name="range" min="1" max="100"/>
         <Documentation>Sparse point: mean neighbour distance above this multiple of the median (default 3).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Labeling" command="SetLabeling" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum"><Entry value="0" text="Walk"/><Entry value="1" text="Confidence"/></EnumerationDomain>
+        <Documentation>How big balls are split into inner and outer. Walk (default, the paper): outer balls are those reached from outside through deep intersections. Confidence: in/out confidences propagated across deep and shallow intersections and the two polar balls of each point; it removes most clustered outliers but loses thin parts whose inner balls are small.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads (0 = every core).</Documentation>
@@ -238,6 +263,18 @@ All Points to reconstruct a surface from already smoothed points (the paper's Fi
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Drop triangles whose longest edge exceeds this multiple of the median (0 = off).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SparseSampleFactor" command="SetSparseSampleFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Leave out of the preliminary surface the sample points whose mean neighbour distance within the sample exceeds this multiple of the median (default 3; 0 = off). Removes stray points that reached the sample.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EdgeSpacingFactor" command="SetEdgeSpacingFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Drop preliminary-surface triangles with an edge longer than this multiple of the smaller mean neighbour distance of its two ends (default 3; 0 = off).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumComponentFraction" command="SetMinimumComponentFraction" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Drop connected pieces of the preliminary surface with fewer vertices than this share of the largest piece (default 0.05; 0 = off). Lower it when the cloud holds several objects of very different sizes.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads (0 = every core).</Documentation>
@@ -272,6 +309,10 @@ Surface.
         <EnumerationDomain name="enum"><Entry value="0" text="One Ring"/><Entry value="1" text="Ball"/></EnumerationDomain>
         <Documentation>Ball (default) or One Ring (the paper's literal spread).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SpreadScale" command="SetSpreadScale" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.25" max="10"/>
+        <Documentation>Multiply the spread radius by this factor when collecting ball spreads (default 1: the Delaunay radius itself; larger values smooth more and blur curved parts).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="SpreadCenter" command="SetSpreadCenter" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum"><Entry value="0" text="At Point"/><Entry value="1" text="At Surface Vertex"/></EnumerationDomain>
         <Documentation>Centre of the spread ball of a non-surface point.</Documentation>

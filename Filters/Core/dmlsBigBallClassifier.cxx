@@ -125,7 +125,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   }
 
   cgal::Delaunay triangulation;
-  cgal::Triangulate(points, triangulation);
+  cgal::Triangulate(points, triangulation, SubRange(progress, 0.15, 0.55));
   Report(progress, 0.55);
   if (triangulation.dimension() < 3)
   {
@@ -195,58 +195,14 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
     return facetRadius < sinIF * radii[c];
   };
 
-  std::vector<std::uint8_t> outer(cellCount, 0);
-  if (parameters.Labeling == LabelingMethod::Walk)
+  // Confidences in [0,1] that a ball is inside / outside, propagated greedily
+  // from the most certain ball: a deep intersection (cos > 0) says "same side"
+  // with confidence cos, a shallow one says "other side" with -cos; the two
+  // polar balls of a point (its largest ball and the largest one pointing the
+  // other way) lie on opposite sides.
+  std::size_t seeds = 0;
+  auto labelByConfidence = [&](std::vector<std::uint8_t>& outer, bool countSeeds)
   {
-    std::deque<std::size_t> queue;
-    for (std::size_t c = 0; c < cellCount; ++c)
-    {
-      if (!traversable(c))
-      {
-        continue;
-      }
-      for (int i = 0; i < 4; ++i)
-      {
-        if (triangulation.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
-        {
-          outer[c] = 1;
-          queue.push_back(c);
-          break;
-        }
-      }
-    }
-    result.SeedCount = queue.size();
-    std::size_t visited = 0;
-    while (!queue.empty())
-    {
-      const std::size_t c = queue.front();
-      queue.pop_front();
-      if ((++visited & 0xffff) == 0)
-      {
-        Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
-      }
-      for (int i = 0; i < 4; ++i)
-      {
-        const std::int64_t t = cells[c]->neighbor(i)->info();
-        if (t < 0 || outer[t] || !traversable(t))
-        {
-          continue;
-        }
-        if (deepFiniteFinite(c, static_cast<std::size_t>(t)))
-        {
-          outer[t] = 1;
-          queue.push_back(static_cast<std::size_t>(t));
-        }
-      }
-    }
-  }
-  else
-  {
-    // Confidences in [0,1] that a ball is inside / outside, propagated greedily
-    // from the most certain ball: a deep intersection (cos > 0) says "same side"
-    // with confidence cos, a shallow one says "other side" with -cos; the two
-    // polar balls of a point (its largest ball and the largest one pointing the
-    // other way) lie on opposite sides.
     auto cosine = [&](std::size_t a, std::size_t b)
     {
       const double ra = radii[a], rb = radii[b];
@@ -282,7 +238,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
         {
           continue;
         }
-        ++result.SeedCount;
+        seeds += countSeeds ? 1 : 0;
         const Vec3 normal = cgal::FacetNormalAwayFrom(cells[c], i);
         const auto f = cgal::SortedFacet(cells[c], i);
         const Vec3 facetCenter =
@@ -410,7 +366,68 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
         outer[c] = 1;
       }
     }
+  };
+
+  std::vector<std::uint8_t> outer(cellCount, 0);
+  if (parameters.Labeling == LabelingMethod::Walk)
+  {
+    std::deque<std::size_t> queue;
+    for (std::size_t c = 0; c < cellCount; ++c)
+    {
+      if (!traversable(c))
+      {
+        continue;
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        if (triangulation.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
+        {
+          outer[c] = 1;
+          queue.push_back(c);
+          break;
+        }
+      }
+    }
+    result.SeedCount = queue.size();
+    std::size_t visited = 0;
+    while (!queue.empty())
+    {
+      const std::size_t c = queue.front();
+      queue.pop_front();
+      if ((++visited & 0xffff) == 0)
+      {
+        Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
+      }
+      for (int i = 0; i < 4; ++i)
+      {
+        const std::int64_t t = cells[c]->neighbor(i)->info();
+        if (t < 0 || outer[t] || !traversable(t))
+        {
+          continue;
+        }
+        if (deepFiniteFinite(c, static_cast<std::size_t>(t)))
+        {
+          outer[t] = 1;
+          queue.push_back(static_cast<std::size_t>(t));
+        }
+      }
+    }
   }
+  else
+  {
+    labelByConfidence(outer, true);
+    result.SeedCount = seeds;
+  }
+  // Sides for orienting normals: the confidence labels, which also recognise
+  // the outer balls the walk cannot reach.
+  std::vector<std::uint8_t> sideOuter;
+  if (parameters.Labeling == LabelingMethod::Walk)
+  {
+    sideOuter.assign(cellCount, 0);
+    labelByConfidence(sideOuter, false);
+  }
+  const std::vector<std::uint8_t>& orientationOuter =
+    parameters.Labeling == LabelingMethod::Walk ? sideOuter : outer;
   Report(progress, 0.9);
 
   result.Balls.reserve(cellCount);
@@ -444,7 +461,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
     }
     if (ball.Label != BallLabel::Small)
     {
-      const double sign = ball.Label == BallLabel::Inner ? 1.0 : -1.0;
+      const double sign = orientationOuter[c] ? -1.0 : 1.0;
       for (std::uint32_t v : ball.Vertices)
       {
         const Vec3 toCenter = ball.Center - points[v];

@@ -15,6 +15,15 @@ namespace
 {
 constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
 
+ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [=](double f) { return progress(from + (to - from) * f); };
+}
+
 void Report(const ProgressCallback& progress, double fraction)
 {
   if (progress && !progress(fraction))
@@ -73,7 +82,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>* used = &sample;
   if (parameters.SparseSampleFactor > 0.0 && samplePoints.size() > 5)
   {
-    const std::vector<double> spacing = MeanNeighborDistances(samplePoints, 5, parameters.Threads);
+    const std::vector<double> spacing =
+      MeanNeighborDistances(samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.05));
     std::vector<double> sorted = spacing;
     std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
     const double limit = parameters.SparseSampleFactor * sorted[sorted.size() / 2];
@@ -95,7 +105,7 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     return surface;
   }
   cgal::Delaunay triangulation;
-  cgal::Triangulate(samplePoints, triangulation);
+  cgal::Triangulate(samplePoints, triangulation, SubRange(progress, 0.05, 0.4));
   if (triangulation.dimension() < 3)
   {
     surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");
@@ -115,7 +125,7 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
         usable[c] = cgal::RobustCircumcenter(cells[c], centers[c], radius) ? 1 : 0;
       }
     },
-    {});
+    SubRange(progress, 0.4, 0.5));
   Report(progress, 0.5);
 
   // Pole vectors: towards the farthest Voronoi vertex, or along the mean outward
@@ -199,9 +209,16 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     return std::min(ca, cb) <= sinTheta && std::max(ca, cb) >= -sinTheta;
   };
   std::vector<std::array<std::uint32_t, 3>> candidates;
+  const double facetCount =
+    static_cast<double>(std::max<std::size_t>(1, triangulation.number_of_finite_facets()));
+  std::size_t facetsSeen = 0;
   for (auto facet = triangulation.finite_facets_begin(); facet != triangulation.finite_facets_end();
        ++facet)
   {
+    if ((++facetsSeen & 0x7fff) == 0)
+    {
+      Report(progress, 0.7 + 0.2 * facetsSeen / facetCount);
+    }
     auto cell = facet->first;
     int index = facet->second;
     auto other = cell->neighbor(index);
@@ -262,7 +279,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
 
   if (parameters.EdgeSpacingFactor > 0.0 && !candidates.empty())
   {
-    const std::vector<double> spacing = MeanNeighborDistances(samplePoints, 5, parameters.Threads);
+    const std::vector<double> spacing =
+      MeanNeighborDistances(samplePoints, 5, parameters.Threads, SubRange(progress, 0.9, 0.95));
     auto tooLong = [&](std::uint32_t a, std::uint32_t b)
     {
       return Distance(samplePoints[a], samplePoints[b]) >

@@ -4,6 +4,9 @@
 
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_3.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <algorithm>
 #include <utility>
@@ -12,16 +15,38 @@ namespace dmls
 {
 namespace cgal
 {
-void Triangulate(const std::vector<Vec3>& points, Delaunay& triangulation)
+void Triangulate(
+  const std::vector<Vec3>& points, Delaunay& triangulation, const ProgressCallback& progress)
 {
-  std::vector<std::pair<Point, std::uint32_t>> input;
-  input.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
+  std::vector<Point> cgalPoints;
+  cgalPoints.reserve(points.size());
+  for (const Vec3& p : points)
   {
-    input.emplace_back(
-      Point(points[i][0], points[i][1], points[i][2]), static_cast<std::uint32_t>(i));
+    cgalPoints.emplace_back(p[0], p[1], p[2]);
   }
-  triangulation.insert(input.begin(), input.end());
+  // Insert along a spatial sort, one point at a time with the previous cell as
+  // hint (what the range insert does), so that progress and abort can be
+  // honoured inside the longest step of the method.
+  std::vector<std::size_t> order(points.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    order[i] = i;
+  }
+  using Traits =
+    CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::Pointer_property_map<Point>::const_type>;
+  const std::vector<Point>& sorted = cgalPoints;
+  CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(sorted)));
+  Delaunay::Cell_handle hint;
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    const Delaunay::Vertex_handle v = triangulation.insert(cgalPoints[order[k]], hint);
+    v->info() = static_cast<std::uint32_t>(order[k]);
+    hint = v->cell();
+    if ((k & 0x1fff) == 0x1fff && progress && !progress(static_cast<double>(k) / order.size()))
+    {
+      throw AbortedError();
+    }
+  }
 }
 
 std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation)

@@ -29,8 +29,12 @@ using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>
 using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 using Point = Kernel::Point_3;
 
-/** Triangulate `points`; vertex info = point index. Finite cells get info 0..n-1, infinite -1. */
-void Triangulate(const std::vector<Vec3>& points, Delaunay& triangulation);
+/**
+ * Triangulate `points` (vertex info = point index), reporting progress in
+ * [0,1] every few thousand insertions; throws AbortedError when asked to stop.
+ */
+void Triangulate(
+  const std::vector<Vec3>& points, Delaunay& triangulation, const ProgressCallback& progress = {});
 
 /** Number the finite cells in a canonical order (by sorted vertex ids); returns their handles. */
 std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation);

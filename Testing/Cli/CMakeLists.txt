@@ -128,7 +128,12 @@ foreach (_case IN ITEMS
     "big-ball-rule-word|--big-ball-rule|some|--big-ball-rule: expects all or any"
     "sample-side-number|--sample-side|0|--sample-side: expects inner or outer"
     "spread-word|--spread|disc|--spread: expects one-ring or ball"
-    "kernel-word|--kernel|cubic|--kernel: expects box or gaussian")
+    "kernel-word|--kernel|cubic|--kernel: expects box or gaussian"
+    "labeling-word|--labeling|power|--labeling: expects walk or confidence"
+    "sparse-sample-half|--sparse-sample-factor|0.5|--sparse-sample-factor: must be 0 or >= 1"
+    "edge-spacing-negative|--edge-spacing-factor|-2|--edge-spacing-factor: must be >= 0"
+    "component-above-one|--minimum-component-fraction|1.5|--minimum-component-fraction: must be in [0, 1]"
+    "spread-scale-tiny|--spread-scale|0.1|--spread-scale: must be in [0.25, 10]")
   string(REPLACE "|" ";" _fields "${_case}")
   list(GET _fields 0 _name)
   list(GET _fields 1 _option)
@@ -257,7 +262,8 @@ delaunaymls_cli_test(cloud.parameters ARGS "${_cli_data}/cloud_le.ply" -o out.pl
   --outlier-spacing-factor 4 --sample-side inner --cocone-angle 30 --maximum-edge-factor 5
   --spread one-ring --spread-center surface-vertex --kernel gaussian --keep-rule any --degree 1
   --passes 3 --min-points-quadratic 8 --min-points-plane 4 --radius-clamp 3
-  --residual-threshold 4 --threads 2 --balls balls.vtp
+  --residual-threshold 4 --threads 2 --balls balls.vtp --labeling confidence
+  --sparse-sample-factor 4 --edge-spacing-factor 5 --minimum-component-fraction 0.1 --spread-scale 1.2
   EXISTS out.ply balls.vtp THEN array balls.vtp Radius BallLabel)
 # Warnings of the filter reach the user as single lines: coplanar points
 # cannot be smoothed and are passed through.
