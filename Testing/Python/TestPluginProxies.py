@@ -36,20 +36,22 @@ NON_DEFAULTS = {
         "MaximumEdgeFactor": 6.0, "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 0,
         "PolynomialDegree": 1, "NumberOfPasses": 3, "MinimumPointsQuadratic": 8, "MinimumPointsPlane": 4,
         "RadiusClamp": 4.0, "ResidualThreshold": 6.0, "DropOutliers": 0, "GenerateBalls": 1,
-        "GenerateFinalSurface": 1, "NumberOfThreads": 2,
+        "GenerateFinalSurface": 1, "NumberOfThreads": 2, "Labeling": 1, "SparseSampleFactor": 4.0,
+        "EdgeSpacingFactor": 5.0, "MinimumComponentFraction": 0.1, "SpreadScale": 1.2,
     },
     "DelaunayMLSBigBallClassifier": {
         "Rho": 1.8, "KNeighbors": 6, "BigBallRule": 1, "ThetaFF": 14.0, "ThetaIF": 7.0,
-        "TraverseSparseCells": 0, "OutlierSpacingFactor": 5.0, "NumberOfThreads": 1,
+        "TraverseSparseCells": 0, "OutlierSpacingFactor": 5.0, "NumberOfThreads": 1, "Labeling": 1,
     },
     "DelaunayMLSPreliminarySurface": {
         "SampleSelection": 1, "SampleSide": 1, "CoconeAngle": 30.0, "MaximumEdgeFactor": 5.0,
-        "NumberOfThreads": 1,
+        "NumberOfThreads": 1, "SparseSampleFactor": 0.0, "EdgeSpacingFactor": 4.0,
+        "MinimumComponentFraction": 0.0,
     },
     "DelaunayMLSKernelSmoothing": {
         "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 0, "PolynomialDegree": 1,
         "NumberOfPasses": 3, "MinimumPointsQuadratic": 7, "MinimumPointsPlane": 4, "RadiusClamp": 3.0,
-        "ResidualThreshold": 5.0, "DropOutliers": 0, "NumberOfThreads": 1,
+        "ResidualThreshold": 5.0, "DropOutliers": 0, "NumberOfThreads": 1, "SpreadScale": 0.8,
     },
 }
 
