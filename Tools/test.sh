@@ -21,4 +21,12 @@ bash Tools/build.sh vtk91 > build/vtk91-build.log 2>&1 || { tail -80 build/vtk91
 (cd build/vtk91 && LD_LIBRARY_PATH="$root/build/vtk91/usr/lib/x86_64-linux-gnu${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
   ctest --output-on-failure -j 2 --timeout 900) || status=1
 
+# Jobs with their own set-up: the sanitizer and fuzzing job, the benchmark's quick mode.
+for job in Tools/test-reliability.sh Tools/test-benchmark.sh; do
+  if [ -f "$job" ]; then
+    echo "== $job"
+    bash "$job" || status=1
+  fi
+done
+
 exit $status
