@@ -115,7 +115,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<cgal::Delaunay::Cell_handle> cells = cgal::NumberFiniteCells(triangulation);
   std::vector<Vec3> centers(cells.size());
   std::vector<std::uint8_t> usable(cells.size(), 0);
-  ParallelFor(cells.size(),
+  ParallelFor(
+    cells.size(),
     parameters.Threads,
     [&](std::size_t begin, std::size_t end)
     {

@@ -15,8 +15,9 @@ namespace dmls
 {
 namespace cgal
 {
-void Triangulate(
-  const std::vector<Vec3>& points, Delaunay& triangulation, const ProgressCallback& progress)
+void Triangulate(const std::vector<Vec3>& points,
+  Delaunay& triangulation,
+  const ProgressCallback& progress)
 {
   std::vector<Point> cgalPoints;
   cgalPoints.reserve(points.size());

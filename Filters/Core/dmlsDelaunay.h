@@ -33,8 +33,9 @@ using Point = Kernel::Point_3;
  * Triangulate `points` (vertex info = point index), reporting progress in
  * [0,1] every few thousand insertions; throws AbortedError when asked to stop.
  */
-void Triangulate(
-  const std::vector<Vec3>& points, Delaunay& triangulation, const ProgressCallback& progress = {});
+void Triangulate(const std::vector<Vec3>& points,
+  Delaunay& triangulation,
+  const ProgressCallback& progress = {});
 
 /** Number the finite cells in a canonical order (by sorted vertex ids); returns their handles. */
 std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation);
