@@ -60,8 +60,19 @@ if (DELAUNAYMLS_PVPYTHON)
             --plugin "${_dmls_plugin}" --data "${_dmls_bunny}" --temp "${_dmls_work}/proxies"
             --python-package "${_dmls_package_dir}")
   set_tests_properties(paraview.pvpython_proxies PROPERTIES LABELS "paraview" TIMEOUT 120)
+  # The user examples run as documented (no screenshot: no display needed) on
+  # the default cloud, each writing its main output.
+  foreach (_example IN ITEMS big_ball_classifier preliminary_surface kernel_mls delaunay_mls_smoothing)
+    add_test(NAME paraview.example.${_example}
+      COMMAND "${DELAUNAYMLS_PVPYTHON}" --force-offscreen-rendering
+              "${PROJECT_SOURCE_DIR}/Examples/${_example}.py" --plugin "${_dmls_plugin}"
+              --output "${_dmls_work}/example_${_example}.vtp")
+    set_tests_properties(paraview.example.${_example} PROPERTIES
+      LABELS "paraview;examples" TIMEOUT 120
+      FAIL_REGULAR_EXPRESSION "Traceback;ERR\\|")
+  endforeach ()
 else ()
-  message(STATUS "DelaunayMLS: pvpython not found, paraview.pvpython_proxies is not added")
+  message(STATUS "DelaunayMLS: pvpython not found, the paraview.pvpython_proxies and example tests are not added")
 endif ()
 
 if (DELAUNAYMLS_PVBATCH)
