@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # GUI tests: ParaView's client replays a recorded XML session (pqEventPlayer
 # commands) with the plugin autoloaded, and compares views with the PNG
-# baselines in Baseline/. Under Xvfb, since the client needs a display.
+# baselines in Baseline/. Under Xvfb, since the client needs a display
+# (run_with_xvfb.sh retries when the display cannot be opened).
 
 find_program(DELAUNAYMLS_PARAVIEW_CLIENT NAMES paraview HINTS "${ParaView_PREFIX_PATH}/bin"
   DOC "ParaView's Qt client, for the paraview.gui_* tests")
@@ -21,7 +22,7 @@ function (_dmls_add_gui_test name script)
   set(_dir "${_dmls_gui_work}/${name}")
   file(MAKE_DIRECTORY "${_dir}")
   add_test(NAME paraview.gui_${name}
-    COMMAND "${DELAUNAYMLS_XVFB_RUN}" -a -s "-screen 0 1280x800x24"
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/run_with_xvfb.sh" "${DELAUNAYMLS_XVFB_RUN}" 3
             "${DELAUNAYMLS_PARAVIEW_CLIENT}" --dr
             "--data-directory=${DELAUNAYMLS_SHARED_DATA}"
             "--baseline-directory=${CMAKE_CURRENT_SOURCE_DIR}/Baseline"

@@ -12,6 +12,9 @@ build=${1:?usage: $0 <build-dir>}
 here=$(cd "$(dirname "$0")" && pwd)
 work="$build/Testing/GUI/work"
 
+# The client writes a view only when it differs from its baseline: start from
+# an empty folder so that no stale capture is taken for a new one.
+rm -f "$work"/*/*.png
 (cd "$build" && ctest -R '^paraview\.gui_' >/dev/null 2>&1) || true
 found=0
 for image in "$work"/*/*.png; do
@@ -26,5 +29,5 @@ for image in "$work"/*/*.png; do
   echo "updated $name ($(wc -c < "$image") bytes)"
   found=1
 done
-[ "$found" = 1 ] || { echo "no captured view under $work" >&2; exit 1; }
+[ "$found" = 1 ] || echo "every view matches its baseline"
 cd "$build" && ctest -R '^paraview\.gui_' --output-on-failure
