@@ -105,22 +105,26 @@ Fit FitAndProject(const Vec3& x,
     }
     if (scale > 0.0)
     {
-      Eigen::MatrixXd a(m, 6);
-      Eigen::VectorXd h(m);
+      // Normal equations of the scaled 6-column problem, accumulated in fixed
+      // size: (u, v) lie in [-1, 1], so they stay well conditioned, and a rank
+      // test on the 6x6 matrix replaces the QR of the m x 6 one at a fraction
+      // of the cost. Rank-deficient spreads fall back to the plane.
+      Eigen::Matrix<double, 6, 6> normalMatrix = Eigen::Matrix<double, 6, 6>::Zero();
+      Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
       for (std::size_t j = 0; j < m; ++j)
       {
         const Vec3& y = source[neighbors[j]];
         const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - q;
         const double u = d.dot(e1) / scale, v = d.dot(e2) / scale;
-        const double w = std::sqrt(weights[j]);
-        a.row(j) << w, w * u, w * v, w * u * u, w * u * v, w * v * v;
-        h(j) = w * d.dot(n);
+        Eigen::Matrix<double, 6, 1> phi;
+        phi << 1.0, u, v, u * u, u * v, v * v;
+        normalMatrix.selfadjointView<Eigen::Lower>().rankUpdate(phi, weights[j]);
+        rhs += (weights[j] * d.dot(n)) * phi;
       }
-      Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
-      qr.setThreshold(1e-10);
-      if (qr.rank() == 6)
+      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normalMatrix);
+      if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-12)
       {
-        const Eigen::VectorXd c = qr.solve(h);
+        const Eigen::Matrix<double, 6, 1> c = ldlt.solve(rhs);
         if (c.allFinite())
         {
           result = q + c(0) * n;
