@@ -8,6 +8,7 @@ set(DELAUNAYMLS_TEST_DATA "${PROJECT_SOURCE_DIR}/build/testdata" CACHE PATH
   "Folder holding the ground-truth meshes (triceratops.off, bunny00.off, ...)")
 
 add_subdirectory(Cxx)
+add_subdirectory(Reliability)
 
 # A VTK application built against the installed package (find_package + one target).
 add_test(NAME package.consumer

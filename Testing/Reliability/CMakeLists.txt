@@ -1,0 +1,23 @@
+# SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Reliability: a soak of the all-in-one filter (memory and repeatability),
+# input kinds and shapes beyond Testing/Cxx/TestDegenerateInputs, and the fuzz
+# targets of Testing/Fuzz with their corpus and regression inputs.
+foreach (_dmls_test TestSoak)
+  add_executable(${_dmls_test} ${_dmls_test}.cxx)
+  target_link_libraries(${_dmls_test} PRIVATE DelaunayMLS::DelaunayMLS VTK::CommonCore
+    VTK::CommonDataModel VTK::CommonExecutionModel)
+endforeach ()
+add_test(NAME reliability.soak COMMAND TestSoak)
+set_tests_properties(reliability.soak PROPERTIES LABELS "reliability" TIMEOUT 900)
+# KNOWN BUG, expected to pass once fixed, then enable it: the preliminary
+# surface's triangles take their vertex order from CGAL's cells
+# (Filters/Core/dmlsCoconeSurface.cxx, candidate triangles), whose layout follows
+# CGAL's process-wide random state (spatial_sort), so the orientation and order
+# of the triangles on ports 1, 3 and 5 change from run to run; the surface is
+# not consistently oriented either.
+add_test(NAME reliability.soak.surface_order COMMAND TestSoak --strict-surfaces)
+set_tests_properties(reliability.soak.surface_order PROPERTIES LABELS "reliability;known-bug"
+  TIMEOUT 900 DISABLED TRUE)
+
+add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../Fuzz" "${CMAKE_CURRENT_BINARY_DIR}/Fuzz")
