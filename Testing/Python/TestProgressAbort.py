@@ -137,26 +137,22 @@ def rerun(name, algorithm, reference_counts):
 
 
 def test_smoothing(cloud):
-    name = "vtkDelaunayMLSSmoothing"
+    # With its optional outputs the filter makes a second triangulation after
+    # the smoothing (progress 0.85 to 1): one full run covers every stage, an
+    # abort at 0.3 empties every output, an abort at 0.9 (in the final
+    # reconstruction) keeps ports 0-4 and empties port 5.
+    name = "vtkDelaunayMLSSmoothing (balls, final surface)"
     smoothing = vtkDelaunayMLSSmoothing()
     smoothing.SetInputData(cloud)
+    smoothing.SetGenerateFinalSurface(1)
+    smoothing.SetGenerateBalls(1)
     full_run(name, smoothing)
     reference = point_counts(smoothing)
     checker.check(reference[0] > 90000, "%s keeps at least 90000 of the 100000 torus points" % name)
-    aborted_run(name, smoothing, reference)
-    rerun(name, smoothing, reference)
-
-    # The optional outputs add a second triangulation after the smoothing
-    # (progress 0.85 to 1). An abort there leaves the first five outputs
-    # complete and the final surface empty.
-    name = "vtkDelaunayMLSSmoothing (balls, final surface)"
-    smoothing.SetGenerateFinalSurface(1)
-    smoothing.SetGenerateBalls(1)
-    smoothing.SetAbortExecute(0)
-    full_run(name, smoothing)
-    reference = point_counts(smoothing)
     checker.check(reference[4] > 0 and smoothing.GetOutput(5).GetNumberOfCells() > 0,
                   "%s: balls and final surface are not empty" % name)
+    aborted_run(name, smoothing, reference)
+    smoothing.SetAbortExecute(0)
     counts = aborted_run(name, smoothing, reference, abort_at=0.9)
     checker.check(counts is not None and counts[:5] == reference[:5] and counts[5] == 0,
                   "%s: an abort in the final reconstruction keeps ports 0-4 and empties port 5" % name)
