@@ -34,7 +34,8 @@ from delaunaymls import vtkDelaunayMLSSmoothing  # noqa: E402
 # all smoothed points 0.730, 149 of 160 outliers removed, no inlier removed.
 # Over seeds 1-5 and 5000-10000 points: inlier ratio 0.645-0.726, all points
 # 0.672-0.887 (0.80 at most with 8000 points), 88-94% of the outliers removed.
-# Outward normals: 88.0% without outliers, 53.1% with them (the target is 98%).
+# Outward normals: 99.94% without outliers, 98.22% with them (88.0% and 53.1%
+# before the normals were oriented by confidence labels; the target is 98%).
 MAX_INLIER_RATIO = 0.75
 MAX_ALL_RATIO = 0.85
 MIN_OUTLIERS_REMOVED = 0.75
