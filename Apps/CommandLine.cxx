@@ -335,6 +335,16 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0, o, v, ">= 0");
             f->SetMaximumEdgeFactor(x);
           } },
+        { "--manifold-surface",
+          nullptr,
+          nullptr,
+          "keep at most two triangles per edge of the preliminary surface (the final surface "
+          "always "
+          "is)",
+          "ManifoldSurface",
+          nullptr,
+          [](const std::string&, const std::string&, Filter* f, Settings&)
+          { f->ManifoldSurfaceOn(); } },
         { "--sparse-sample-factor",
           nullptr,
           "F",

@@ -62,6 +62,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Cocone.SparseSampleFactor = this->SparseSampleFactor;
   parameters.Cocone.EdgeSpacingFactor = this->EdgeSpacingFactor;
   parameters.Cocone.MinimumComponentFraction = this->MinimumComponentFraction;
+  parameters.Cocone.Manifold = this->ManifoldSurface;
   parameters.Cocone.Threads = this->NumberOfThreads;
   parameters.Mls.Spread = static_cast<dmls::SpreadMode>(this->SpreadMode != 0);
   parameters.Mls.Center = static_cast<dmls::SpreadCenter>(this->SpreadCenter != 0);
@@ -136,10 +137,12 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
     }
     try
     {
+      dmls::CoconeParameters finalParameters = parameters.Cocone;
+      finalParameters.Manifold = true;
       const dmls::TriangleSurface surface =
         dmls::ReconstructCoconeSurface(result.Smoothed.Positions,
           kept,
-          parameters.Cocone,
+          finalParameters,
           conversion::Progress(this, finalShare, 0.99));
       conversion::Warn(this, surface.Warnings);
       conversion::BuildSurface(
@@ -170,6 +173,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SparseSampleFactor: " << this->SparseSampleFactor << "\n";
   os << indent << "EdgeSpacingFactor: " << this->EdgeSpacingFactor << "\n";
   os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
+  os << indent << "ManifoldSurface: " << (this->ManifoldSurface ? "On" : "Off") << "\n";
   os << indent << "SpreadScale: " << this->SpreadScale << "\n";
   os << indent << "SampleSide: " << (this->SampleSide == INNER_BALLS ? "InnerBalls" : "OuterBalls")
      << "\n";

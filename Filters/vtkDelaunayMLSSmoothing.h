@@ -200,6 +200,17 @@ public:
 
   ///@{
   /**
+   * Keep at most two triangles per edge, best aligned with the pole vectors
+   * first: an edge-manifold surface (default off for the preliminary surface,
+   * whose edges only feed the kernel; the final surface is always manifold).
+   */
+  vtkSetMacro(ManifoldSurface, bool);
+  vtkGetMacro(ManifoldSurface, bool);
+  vtkBooleanMacro(ManifoldSurface, bool);
+  ///@}
+
+  ///@{
+  /**
    * Spread of a surface vertex: its 1-ring (ONE_RING, the paper's literal
    * reading) or every kept point within its spread radius (BALL, default).
    */
@@ -326,6 +337,7 @@ protected:
   double EdgeSpacingFactor = 3.0;
   double MinimumComponentFraction = 0.05;
   double SpreadScale = 1.0;
+  bool ManifoldSurface = false;
   double CoconeAngle = 22.5;
   double MaximumEdgeFactor = 0.0;
   int SpreadMode = BALL;

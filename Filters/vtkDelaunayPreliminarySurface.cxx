@@ -50,6 +50,7 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
   parameters.SparseSampleFactor = this->SparseSampleFactor;
   parameters.EdgeSpacingFactor = this->EdgeSpacingFactor;
   parameters.MinimumComponentFraction = this->MinimumComponentFraction;
+  parameters.Manifold = this->ManifoldSurface;
   parameters.Threads = this->NumberOfThreads;
   try
   {
@@ -122,5 +123,6 @@ void vtkDelaunayPreliminarySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SparseSampleFactor: " << this->SparseSampleFactor << "\n";
   os << indent << "EdgeSpacingFactor: " << this->EdgeSpacingFactor << "\n";
   os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
+  os << indent << "ManifoldSurface: " << (this->ManifoldSurface ? "On" : "Off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

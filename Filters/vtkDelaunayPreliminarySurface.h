@@ -84,6 +84,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Keep at most two triangles per edge, best aligned with the pole vectors
+   * first: an edge-manifold surface (default off: the preliminary surface's edges
+   * only feed the kernel; turn it on for a final reconstruction).
+   */
+  vtkSetMacro(ManifoldSurface, bool);
+  vtkGetMacro(ManifoldSurface, bool);
+  vtkBooleanMacro(ManifoldSurface, bool);
+  ///@}
+
+  ///@{
   /** Threads (0 = every core, default). */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
@@ -103,6 +114,7 @@ protected:
   double SparseSampleFactor = 3.0;
   double EdgeSpacingFactor = 3.0;
   double MinimumComponentFraction = 0.05;
+  bool ManifoldSurface = false;
   int NumberOfThreads = 0;
 
 private:

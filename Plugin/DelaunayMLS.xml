@@ -85,6 +85,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Drop connected pieces of the preliminary surface with fewer vertices than this share of the largest piece (default 0.05; 0 = off). Lower it when the cloud holds several objects of very different sizes.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ManifoldSurface" command="SetManifoldSurface" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep at most two triangles per edge, those best aligned with the pole vectors first, so the surface is edge-manifold (default off: the preliminary surface's edges only feed the kernel). The Final Surface is always made this way.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SpreadMode" command="SetSpreadMode" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum"><Entry value="0" text="One Ring"/><Entry value="1" text="Ball"/></EnumerationDomain>
         <Documentation>Spread of a surface vertex: Ball (default) uses every kept point within its spread radius; One Ring uses its neighbours on the preliminary surface (the paper's literal reading, which smooths little: about 7 points for a 6-coefficient quadratic).</Documentation>
@@ -153,7 +157,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </PropertyGroup>
       <PropertyGroup label="Preliminary Surface">
         <Property name="SampleSide"/><Property name="CoconeAngle"/><Property name="MaximumEdgeFactor"/>
-        <Property name="SparseSampleFactor"/><Property name="EdgeSpacingFactor"/><Property name="MinimumComponentFraction"/>
+        <Property name="SparseSampleFactor"/><Property name="EdgeSpacingFactor"/><Property name="MinimumComponentFraction"/><Property name="ManifoldSurface"/>
       </PropertyGroup>
       <PropertyGroup label="Delaunay-Kernel MLS">
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
@@ -275,6 +279,10 @@ All Points to reconstruct a surface from already smoothed points (the paper's Fi
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Drop connected pieces of the preliminary surface with fewer vertices than this share of the largest piece (default 0.05; 0 = off). Lower it when the cloud holds several objects of very different sizes.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ManifoldSurface" command="SetManifoldSurface" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep at most two triangles per edge, those best aligned with the pole vectors first, so the surface is edge-manifold (default off: the preliminary surface's edges only feed the kernel). Turn it on for a final reconstruction of smoothed points.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads (0 = every core).</Documentation>

@@ -8,6 +8,7 @@
 #include "dmlsPreparedCloud.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 namespace dmls
 {
@@ -293,6 +294,50 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
       if (!tooLong(t[0], t[1]) && !tooLong(t[1], t[2]) && !tooLong(t[2], t[0]))
       {
         kept.push_back(t);
+      }
+    }
+    candidates.swap(kept);
+  }
+  if (parameters.Manifold && !candidates.empty())
+  {
+    // Greedy selection: best-aligned triangles first (the worst vertex decides),
+    // each edge taking at most two triangles.
+    std::vector<std::pair<double, std::size_t>> order;
+    order.reserve(candidates.size());
+    for (std::size_t t = 0; t < candidates.size(); ++t)
+    {
+      const auto& tri = candidates[t];
+      const Vec3 normal = Normalized(Cross(
+        samplePoints[tri[1]] - samplePoints[tri[0]], samplePoints[tri[2]] - samplePoints[tri[0]]));
+      double worst = 1.0;
+      for (std::uint32_t v : tri)
+      {
+        worst = std::min(worst, std::abs(Dot(normal, pole[v])));
+      }
+      // Alignment in coarse steps, then the shorter perimeter: among equally
+      // plausible triangles the smaller ones tile the surface without folds.
+      const double perimeter = Distance(samplePoints[tri[0]], samplePoints[tri[1]]) +
+        Distance(samplePoints[tri[1]], samplePoints[tri[2]]) +
+        Distance(samplePoints[tri[2]], samplePoints[tri[0]]);
+      order.emplace_back(-std::floor(worst * 10.0) * 1e6 + perimeter, t);
+    }
+    std::sort(order.begin(), order.end());
+    std::unordered_map<std::uint64_t, std::uint8_t> edgeUse;
+    edgeUse.reserve(3 * candidates.size());
+    auto key = [](std::uint32_t a, std::uint32_t b)
+    { return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b); };
+    std::vector<std::array<std::uint32_t, 3>> kept;
+    for (const auto& entry : order)
+    {
+      const auto& tri = candidates[entry.second];
+      const std::uint64_t e[3] = { key(tri[0], tri[1]), key(tri[1], tri[2]), key(tri[2], tri[0]) };
+      if (edgeUse[e[0]] < 2 && edgeUse[e[1]] < 2 && edgeUse[e[2]] < 2)
+      {
+        for (std::uint64_t k : e)
+        {
+          ++edgeUse[k];
+        }
+        kept.push_back(tri);
       }
     }
     candidates.swap(kept);

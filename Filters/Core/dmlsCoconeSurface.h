@@ -43,6 +43,11 @@ struct CoconeParameters
    * (within the sample) exceeds this multiple of the median (0 = off).
    */
   double SparseSampleFactor = 3.0;
+  /**
+   * Keep at most two triangles per edge, preferring those whose normal agrees
+   * best with the pole vectors of their vertices: an edge-manifold surface.
+   */
+  bool Manifold = false;
   int Threads = 0;
 
   void Validate() const;

@@ -263,7 +263,7 @@ delaunaymls_cli_test(cloud.parameters ARGS "${_cli_data}/cloud_le.ply" -o out.pl
   --spread one-ring --spread-center surface-vertex --kernel gaussian --keep-rule any --degree 1
   --passes 3 --min-points-quadratic 8 --min-points-plane 4 --radius-clamp 3
   --residual-threshold 4 --threads 2 --balls balls.vtp --labeling confidence
-  --sparse-sample-factor 4 --edge-spacing-factor 5 --minimum-component-fraction 0.1 --spread-scale 1.2
+  --sparse-sample-factor 4 --edge-spacing-factor 5 --minimum-component-fraction 0.1 --spread-scale 1.2 --manifold-surface
   EXISTS out.ply balls.vtp THEN array balls.vtp Radius BallLabel)
 # Warnings of the filter reach the user as single lines: coplanar points
 # cannot be smoothed and are passed through.

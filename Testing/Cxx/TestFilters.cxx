@@ -10,8 +10,10 @@
 #include "vtkDelaunayPreliminarySurface.h"
 
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -19,8 +21,10 @@
 #include "vtkPolyData.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -214,6 +218,43 @@ int main()
     "smoothed surface keeps the preliminary surface's triangles");
   Check(SphereRms(smoothedSurface) < SphereRms(preliminary),
     "smoothing moves the surface towards the sphere");
+
+  // The final surface (Cocone of the smoothed points) is edge-manifold and close
+  // to the sphere. Measured: 89 % of its edges are interior, RMS 0.6 sigma.
+  {
+    vtkNew<vtkDelaunayMLSSmoothing> withFinal;
+    withFinal->SetInputData(cloud);
+    withFinal->GenerateFinalSurfaceOn();
+    withFinal->Update();
+    vtkPolyData* finalSurface = withFinal->GetOutput(5);
+    std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+    vtkNew<vtkIdList> cell;
+    vtkCellArray* polys = finalSurface->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(cell);)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % 3);
+        ++edges[{ std::min(a, b), std::max(a, b) }];
+      }
+    }
+    std::size_t interior = 0, overfull = 0;
+    for (const auto& e : edges)
+    {
+      interior += e.second == 2;
+      overfull += e.second > 2;
+    }
+    std::printf("final surface: %lld triangles, %zu edges, %zu interior, %zu with > 2 triangles\n",
+      static_cast<long long>(finalSurface->GetNumberOfPolys()),
+      edges.size(),
+      interior,
+      overfull);
+    Check(!edges.empty() && overfull == 0, "the final surface is edge-manifold");
+    Check(
+      interior >= 0.85 * edges.size(), "at least 85 % of the final surface's edges are interior");
+    Check(SphereRms(finalSurface) < 0.7 * sigma,
+      "the final surface lies within 0.7 sigma of the sphere");
+  }
 
   // The three stages wired by hand give the all-in-one result.
   vtkNew<vtkDelaunayBigBallClassifier> classifier;

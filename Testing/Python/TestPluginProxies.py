@@ -38,6 +38,7 @@ NON_DEFAULTS = {
         "RadiusClamp": 4.0, "ResidualThreshold": 6.0, "DropOutliers": 0, "GenerateBalls": 1,
         "GenerateFinalSurface": 1, "NumberOfThreads": 2, "Labeling": 1, "SparseSampleFactor": 4.0,
         "EdgeSpacingFactor": 5.0, "MinimumComponentFraction": 0.1, "SpreadScale": 1.2,
+        "ManifoldSurface": 1,
     },
     "DelaunayMLSBigBallClassifier": {
         "Rho": 1.8, "KNeighbors": 6, "BigBallRule": 1, "ThetaFF": 14.0, "ThetaIF": 7.0,
@@ -46,7 +47,7 @@ NON_DEFAULTS = {
     "DelaunayMLSPreliminarySurface": {
         "SampleSelection": 1, "SampleSide": 1, "CoconeAngle": 30.0, "MaximumEdgeFactor": 5.0,
         "NumberOfThreads": 1, "SparseSampleFactor": 0.0, "EdgeSpacingFactor": 4.0,
-        "MinimumComponentFraction": 0.0,
+        "MinimumComponentFraction": 0.0, "ManifoldSurface": 1,
     },
     "DelaunayMLSKernelSmoothing": {
         "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 0, "PolynomialDegree": 1,
