@@ -35,13 +35,16 @@ if (DELAUNAYMLS_WRAP_PYTHON)
       COMMAND "${Python3_EXECUTABLE}" "${_dmls_here}/TestSphereAccuracy.py" ${_check})
   endforeach ()
 
+  add_test(NAME python.default_cloud_outliers
+    COMMAND "${Python3_EXECUTABLE}" "${_dmls_here}/TestDefaultCloud.py" "${PROJECT_SOURCE_DIR}/Data/noisy_knot.ply")
+
   foreach (_filter IN ITEMS smoothing classifier preliminary_surface kernel_mls)
     add_test(NAME python.progress_abort.${_filter}
       COMMAND "${Python3_EXECUTABLE}" "${_dmls_here}/TestProgressAbort.py" ${_filter})
   endforeach ()
 
   set(_dmls_python_tests python.plugin_xml_defaults
-    python.sphere_smoothing python.sphere_outliers python.sphere_normals
+    python.sphere_smoothing python.sphere_outliers python.sphere_normals python.default_cloud_outliers
     python.progress_abort.smoothing python.progress_abort.classifier
     python.progress_abort.preliminary_surface python.progress_abort.kernel_mls)
   set_tests_properties(${_dmls_python_tests} PROPERTIES

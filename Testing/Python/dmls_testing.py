@@ -55,6 +55,45 @@ def noisy_torus(count=100000, major=1.0, minor=0.35, sigma=0.004, outlier_fracti
     return np.vstack([points, outliers])
 
 
+PLY_TYPES = {"char": "i1", "int8": "i1", "uchar": "u1", "uint8": "u1", "short": "i2", "int16": "i2",
+             "ushort": "u2", "uint16": "u2", "int": "i4", "int32": "i4", "uint": "u4", "uint32": "u4",
+             "float": "f4", "float32": "f4", "double": "f8", "float64": "f8"}
+
+
+def read_ply_vertices(path):
+    """Every property of the vertex element of a PLY file (ASCII or binary,
+    the vertex element first, no list properties) as a dict of numpy arrays.
+    ParaView's reader keeps only the coordinates, normals and colours."""
+    with open(path, "rb") as stream:
+        data = stream.read()
+    end = data.index(b"end_header") + len(b"end_header")
+    end = data.index(b"\n", end) + 1
+    header = data[:end].decode("ascii").split("\n")
+    file_format, count, fields, in_vertex = None, 0, [], False
+    for line in header:
+        words = line.split()
+        if not words:
+            continue
+        if words[0] == "format":
+            file_format = words[1]
+        elif words[0] == "element":
+            in_vertex = words[1] == "vertex"
+            if in_vertex:
+                count = int(words[2])
+            elif not fields:
+                raise ValueError("%s: the vertex element is not the first one" % path)
+        elif words[0] == "property" and in_vertex:
+            if words[1] == "list":
+                raise ValueError("%s: list property in the vertex element" % path)
+            fields.append((words[2], PLY_TYPES[words[1]]))
+    if file_format == "ascii":
+        rows = np.loadtxt(data[end:].decode("ascii").split("\n")[:count], ndmin=2)
+        return {name: rows[:, i].astype(kind) for i, (name, kind) in enumerate(fields)}
+    order = "<" if file_format == "binary_little_endian" else ">"
+    records = np.frombuffer(data, dtype=np.dtype([(n, order + k) for n, k in fields]), count=count, offset=end)
+    return {name: records[name].copy() for name, _ in fields}
+
+
 def to_polydata(points, arrays=None, vertices=False):
     """vtkPolyData holding `points` (N x 3) and the named point arrays of the dict
     `arrays`; with `vertices` one vertex cell per point."""

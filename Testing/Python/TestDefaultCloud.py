@@ -1,0 +1,62 @@
+# SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""Outlier removal of vtkDelaunayMLSSmoothing on the default cloud, by its labels.
+
+    PYTHONPATH=<build>/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
+        /usr/bin/python3 TestDefaultCloud.py Data/noisy_knot.ply
+
+Data/noisy_knot.ply labels each point with `kind`: 0 surface, 1 uniform outlier,
+2 clustered outlier. The labels travel through the filter as a point array, so
+the Outliers port can be checked point by point. With the default parameters:
+- at most MAX_SURFACE_REMOVED of the surface points are removed;
+- at least MIN_UNIFORM_REMOVED of the uniform outliers are removed;
+- the kept and removed points account for every input point.
+The share of clustered outliers removed is printed, not checked: the Walk
+labelling keeps nearly all of them (the Confidence labelling removes most, at
+the cost of surface points).
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dmls_testing  # noqa: E402
+import numpy as np  # noqa: E402
+from delaunaymls import vtkDelaunayMLSSmoothing  # noqa: E402
+
+# Measured (default parameters): 14 of 30000 surface points removed (0.05%),
+# 423 of 600 uniform outliers (70.5%), 8 of 300 clustered outliers (2.7%).
+# The uniform bound guards the measured level with a margin; the method aims
+# higher (the sphere test asks 75%).
+MAX_SURFACE_REMOVED = 0.01
+MIN_UNIFORM_REMOVED = 2.0 / 3.0
+KINDS = ("surface", "uniform outlier", "clustered outlier")
+
+
+def main():
+    checker = dmls_testing.Checker("TestDefaultCloud")
+    vertices = dmls_testing.read_ply_vertices(sys.argv[1])
+    points = np.c_[vertices["x"], vertices["y"], vertices["z"]].astype(np.float64)
+    kind = vertices["kind"].astype(np.int8)
+    totals = np.bincount(kind, minlength=3)
+    smoothing = vtkDelaunayMLSSmoothing()
+    smoothing.SetInputData(dmls_testing.to_polydata(points, {"kind": kind}))
+    smoothing.Update()
+    kept, removed = smoothing.GetOutput(0), smoothing.GetOutput(2)
+    kept_kind = np.bincount(dmls_testing.point_array(kept, "kind"), minlength=3)
+    removed_kind = (np.bincount(dmls_testing.point_array(removed, "kind"), minlength=3)
+                    if removed.GetNumberOfPoints() else np.zeros(3, dtype=int))
+    for i, name in enumerate(KINDS):
+        print("%-18s %6d points: %6d kept, %6d removed (%.1f%%)"
+              % (name, totals[i], kept_kind[i], removed_kind[i], 100.0 * removed_kind[i] / max(1, totals[i])))
+    checker.check(np.array_equal(kept_kind + removed_kind, totals), "kept + removed = input, for every kind")
+    checker.check(removed_kind[0] <= MAX_SURFACE_REMOVED * totals[0],
+                  "at most %.0f%% of the surface points are removed (%d of %d)"
+                  % (100 * MAX_SURFACE_REMOVED, removed_kind[0], totals[0]))
+    checker.check(removed_kind[1] >= MIN_UNIFORM_REMOVED * totals[1],
+                  "at least %.0f%% of the uniform outliers are removed (%d of %d)"
+                  % (100 * MIN_UNIFORM_REMOVED, removed_kind[1], totals[1]))
+    checker.finish()
+
+
+if __name__ == "__main__":
+    main()
