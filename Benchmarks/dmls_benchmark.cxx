@@ -2,36 +2,65 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * Accuracy and speed of DelaunayMLS against peers on ground-truth cases.
- * One line per (case, method) in tab-separated form on stdout:
+ *
+ * All in one process, one tab-separated line per (case, method) on stdout:
  *   dmls_benchmark --mesh M.off [--samples N] [--noise F] [--uniform F] [--clustered F]
- *                  [--seed S] [--methods dmls,knn20,jet24,sor+jet24,delaunay] [--set key=value]...
+ *                  [--seed S] [--methods dmls,knn20,jet24,sor+jet24,bilateral120,delaunay]
+ *                  [--set key=value]... [--header] [--label L]
+ *
+ * One step per process (what Benchmarks/run.py does, so that each method's
+ * time and peak memory are its own; files as in BenchmarkFiles.h):
+ *   dmls_benchmark make --mesh M [case options] --out case.cloud
+ *   dmls_benchmark info --cloud case.cloud
+ *   dmls_benchmark run --method NAME --cloud case.cloud --out NAME.result [--set key=value]...
+ *   dmls_benchmark measure [--mesh M --seed S] --cloud case.cloud A.result B.result ...
  */
 #include "BenchmarkCases.h"
+#include "BenchmarkFiles.h"
 
-#include "dmlsDelaunay.h"
 #include "dmlsKdTree.h"
 #include "dmlsPipeline.h"
 
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/bilateral_smooth_point_set.h>
+#include <CGAL/compute_average_spacing.h>
+#include <CGAL/jet_estimate_normals.h>
 #include <CGAL/jet_smooth_point_set.h>
+#include <CGAL/mst_orient_normals.h>
 #include <CGAL/remove_outliers.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 namespace
 {
 using Clock = std::chrono::steady_clock;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalPoint = Kernel::Point_3;
+using CgalVector = Kernel::Vector_3;
 
+double SecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/** What a method returns: its points and, for each, the input point it came from. */
 struct Output
 {
   std::vector<dmls::Vec3> Points;
-  std::vector<std::uint8_t> Kind; // kind of the input point each output point came from
+  std::vector<std::uint32_t> Source;
   double Seconds = 0.0;
   std::string Note;
 };
@@ -77,24 +106,33 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
   it->second(p, v);
 }
 
-Output RunDelaunayMLS(const dmlsbench::NoisyCase& c, const dmls::PipelineParameters& parameters)
+std::vector<double> Interleave(const std::vector<dmls::Vec3>& points)
 {
   std::vector<double> xyz;
-  for (const auto& p : c.Points)
+  xyz.reserve(3 * points.size());
+  for (const auto& p : points)
   {
     xyz.insert(xyz.end(), p.begin(), p.end());
   }
+  return xyz;
+}
+
+Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
+  const std::vector<std::uint8_t>& kind,
+  const dmls::PipelineParameters& parameters)
+{
+  const std::vector<double> xyz = Interleave(points);
   const auto start = Clock::now();
-  const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), c.Points.size(), parameters);
+  const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), points.size(), parameters);
   Output out;
-  out.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  for (std::size_t i = 0; i < c.Points.size(); ++i)
+  out.Seconds = SecondsSince(start);
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
     const std::int64_t u = r.Cloud.InputToUnique[i];
     if (u >= 0 && r.Smoothed.Kept[u])
     {
       out.Points.push_back(r.Cloud.ToInputFrame(r.Smoothed.Positions[u]));
-      out.Kind.push_back(c.Kind[i]);
+      out.Source.push_back(static_cast<std::uint32_t>(i));
     }
   }
   std::size_t outliersOnSurface = 0, outliersInSample = 0;
@@ -103,10 +141,10 @@ Output RunDelaunayMLS(const dmlsbench::NoisyCase& c, const dmls::PipelineParamet
   {
     inSample[v] = 1;
   }
-  for (std::size_t i = 0; i < c.Points.size(); ++i)
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
     const std::int64_t u = r.Cloud.InputToUnique[i];
-    if (u >= 0 && c.Kind[i] != 0)
+    if (u >= 0 && (kind[i] == 1 || kind[i] == 2))
     {
       outliersOnSurface += r.Smoothed.OnSurface[u];
       outliersInSample += inSample[u];
@@ -124,39 +162,56 @@ Output RunDelaunayMLS(const dmlsbench::NoisyCase& c, const dmls::PipelineParamet
   return out;
 }
 
-Output RunKnnMLS(const dmlsbench::NoisyCase& c, int k)
+Output RunKnnMLS(const std::vector<dmls::Vec3>& points, int k)
 {
-  dmls::PreparedCloud cloud;
-  std::vector<double> xyz;
-  for (const auto& p : c.Points)
-  {
-    xyz.insert(xyz.end(), p.begin(), p.end());
-  }
+  const std::vector<double> xyz = Interleave(points);
   const auto start = Clock::now();
-  cloud = dmls::PrepareCloud(xyz.data(), c.Points.size());
+  const dmls::PreparedCloud cloud = dmls::PrepareCloud(xyz.data(), points.size());
   dmls::MlsParameters parameters;
   parameters.Passes = 1;
   const dmls::MlsResult r = dmls::SmoothWithNearestNeighbors(cloud.Points, k, parameters);
   Output out;
-  out.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  for (std::size_t i = 0; i < c.Points.size(); ++i)
+  out.Seconds = SecondsSince(start);
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
-    out.Points.push_back(cloud.ToInputFrame(r.Positions[cloud.InputToUnique[i]]));
-    out.Kind.push_back(c.Kind[i]);
+    if (cloud.InputToUnique[i] >= 0)
+    {
+      out.Points.push_back(cloud.ToInputFrame(r.Positions[cloud.InputToUnique[i]]));
+      out.Source.push_back(static_cast<std::uint32_t>(i));
+    }
   }
   return out;
 }
 
-using CgalPoint = dmls::cgal::Kernel::Point_3;
+using IndexedPoint = std::pair<CgalPoint, std::uint32_t>;
 
-Output RunJet(const dmlsbench::NoisyCase& c, int k, bool removeOutliersFirst)
+std::vector<IndexedPoint> ToCgal(const std::vector<dmls::Vec3>& points)
 {
-  std::vector<std::pair<CgalPoint, std::uint8_t>> points;
-  for (std::size_t i = 0; i < c.Points.size(); ++i)
+  std::vector<IndexedPoint> result;
+  result.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
-    points.emplace_back(CgalPoint(c.Points[i][0], c.Points[i][1], c.Points[i][2]), c.Kind[i]);
+    result.emplace_back(
+      CgalPoint(points[i][0], points[i][1], points[i][2]), static_cast<std::uint32_t>(i));
   }
-  const auto map = CGAL::First_of_pair_property_map<std::pair<CgalPoint, std::uint8_t>>();
+  return result;
+}
+
+template<typename Range>
+void FromCgal(const Range& points, Output& out)
+{
+  for (const auto& p : points)
+  {
+    const CgalPoint& q = std::get<0>(p);
+    out.Points.push_back({ q.x(), q.y(), q.z() });
+    out.Source.push_back(std::get<1>(p));
+  }
+}
+
+Output RunJet(const std::vector<dmls::Vec3>& input, int k, bool removeOutliersFirst)
+{
+  std::vector<IndexedPoint> points = ToCgal(input);
+  const auto map = CGAL::First_of_pair_property_map<IndexedPoint>();
   const auto start = Clock::now();
   if (removeOutliersFirst)
   {
@@ -168,26 +223,108 @@ Output RunJet(const dmlsbench::NoisyCase& c, int k, bool removeOutliersFirst)
   CGAL::jet_smooth_point_set<CGAL::Parallel_if_available_tag>(
     points, k, CGAL::parameters::point_map(map));
   Output out;
-  out.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
-  for (const auto& p : points)
-  {
-    out.Points.push_back({ p.first.x(), p.first.y(), p.first.z() });
-    out.Kind.push_back(p.second);
-  }
+  out.Seconds = SecondsSince(start);
+  FromCgal(points, out);
   return out;
 }
 
-Output RunDelaunayOnly(const dmlsbench::NoisyCase& c)
+/**
+ * CGAL's bilateral smoothing as its manual runs it (sharpness 25 degrees, three
+ * iterations), on jet normals oriented by a minimum spanning tree, since the
+ * method needs oriented normals and the input has none.
+ */
+Output RunBilateral(const std::vector<dmls::Vec3>& input, int k, int iterations)
 {
-  dmls::cgal::Delaunay triangulation;
+  using Item = std::tuple<CgalPoint, std::uint32_t, CgalVector>;
+  std::vector<Item> points;
+  points.reserve(input.size());
+  for (std::size_t i = 0; i < input.size(); ++i)
+  {
+    points.emplace_back(CgalPoint(input[i][0], input[i][1], input[i][2]),
+      static_cast<std::uint32_t>(i),
+      CgalVector(0, 0, 1));
+  }
+  const auto pointMap = CGAL::Nth_of_tuple_property_map<0, Item>();
+  const auto normalMap = CGAL::Nth_of_tuple_property_map<2, Item>();
+  const int normalNeighbors = 24;
   const auto start = Clock::now();
-  dmls::cgal::Triangulate(c.Points, triangulation);
+  CGAL::jet_estimate_normals<CGAL::Parallel_if_available_tag>(
+    points, normalNeighbors, CGAL::parameters::point_map(pointMap).normal_map(normalMap));
+  const auto unoriented = CGAL::mst_orient_normals(
+    points, normalNeighbors, CGAL::parameters::point_map(pointMap).normal_map(normalMap));
+  const double normalSeconds = SecondsSince(start);
+  double movement = 0.0;
+  for (int i = 0; i < iterations; ++i)
+  {
+    movement = CGAL::bilateral_smooth_point_set<CGAL::Parallel_if_available_tag>(
+      points, k, CGAL::parameters::point_map(pointMap).normal_map(normalMap).sharpness_angle(25.0));
+  }
   Output out;
-  out.Seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  out.Seconds = SecondsSince(start);
+  FromCgal(points, out);
+  std::ostringstream note;
+  note << "normals_seconds=" << normalSeconds
+       << " unoriented=" << std::distance(unoriented, points.end())
+       << " last_movement=" << movement;
+  out.Note = note.str();
+  return out;
+}
+
+/** One plain CGAL Delaunay triangulation of the input: the yardstick for time. */
+Output RunDelaunayOnly(const std::vector<dmls::Vec3>& input)
+{
+  std::vector<CgalPoint> points;
+  points.reserve(input.size());
+  for (const auto& p : input)
+  {
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  const auto start = Clock::now();
+  const CGAL::Delaunay_triangulation_3<Kernel> triangulation(points.begin(), points.end());
+  Output out;
+  out.Seconds = SecondsSince(start);
   out.Note = "cells=" + std::to_string(triangulation.number_of_finite_cells());
   return out;
 }
 
+/** Number after a method name's prefix, e.g. 24 for jet24; `fallback` when absent. */
+int Suffix(const std::string& method, std::size_t prefix, int fallback)
+{
+  const std::string digits = method.substr(prefix);
+  if (digits.empty())
+  {
+    return fallback;
+  }
+  std::size_t used = 0;
+  const int value = std::stoi(digits, &used);
+  if (used != digits.size() || value < 2)
+  {
+    throw std::runtime_error("bad method " + method);
+  }
+  return value;
+}
+
+Output RunMethod(const std::string& method,
+  const std::vector<dmls::Vec3>& points,
+  const std::vector<std::uint8_t>& kind,
+  const dmls::PipelineParameters& parameters)
+{
+  if (method == "dmls")
+    return RunDelaunayMLS(points, kind, parameters);
+  if (method.rfind("knn", 0) == 0)
+    return RunKnnMLS(points, Suffix(method, 3, 20));
+  if (method.rfind("sor+jet", 0) == 0)
+    return RunJet(points, Suffix(method, 7, 24), true);
+  if (method.rfind("jet", 0) == 0)
+    return RunJet(points, Suffix(method, 3, 24), false);
+  if (method.rfind("bilateral", 0) == 0)
+    return RunBilateral(points, Suffix(method, 9, 120), 3);
+  if (method == "delaunay")
+    return RunDelaunayOnly(points);
+  throw std::runtime_error("unknown method " + method);
+}
+
+/** Mean distance to the 5 nearest other points. */
 double MeanSpacing(const std::vector<dmls::Vec3>& points)
 {
   const dmls::KdTree tree(points);
@@ -203,145 +340,388 @@ double MeanSpacing(const std::vector<dmls::Vec3>& points)
   }
   return sum / (5.0 * points.size());
 }
-} // namespace
 
-int main(int argc, char* argv[])
+/** What a CGAL user would call the spacing of a cloud: compute_average_spacing, k = 6. */
+double CgalSpacing(const std::vector<dmls::Vec3>& input)
 {
-  std::string mesh, methods = "dmls", label;
-  dmlsbench::CaseSpec spec;
-  dmls::PipelineParameters parameters;
-  bool header = false;
-  try
+  std::vector<CgalPoint> points;
+  points.reserve(input.size());
+  for (const auto& p : input)
   {
-    for (int i = 1; i < argc; ++i)
+    points.emplace_back(p[0], p[1], p[2]);
+  }
+  return CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(points, 6);
+}
+
+/** Everything the accuracy columns need that depends on the case, not on the method. */
+class Yardstick
+{
+public:
+  Yardstick(const dmlsbench::GroundTruth& truth,
+    const std::vector<dmls::Vec3>& points,
+    const std::vector<std::uint8_t>& kind,
+    std::uint64_t seed)
+    : Truth(truth)
+    , Kind(kind)
+  {
+    std::vector<dmls::Vec3> inliers;
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      if (kind[i] == 0)
+        inliers.push_back(points[i]);
+      this->UniformCount += kind[i] == 1;
+      this->ClusteredCount += kind[i] == 2;
+    }
+    this->InlierCount = inliers.size();
+    this->NoisyRms = dmlsbench::Summarize(truth.Distances(inliers)).Rms;
+    this->Reference = truth.Sample(inliers.size(), seed + 7);
+    this->Spacing = MeanSpacing(this->Reference);
+  }
+
+  struct Row
+  {
+    dmlsbench::ErrorStats Error;
+    double Ratio = 0, UniformSurviving = 0, ClusteredSurviving = 0, TrueLost = 0, Uncovered = 0;
+  };
+
+  Row Measure(const Output& out) const
+  {
+    Row row;
+    std::size_t uniformLeft = 0, clusteredLeft = 0, inliersKept = 0;
+    for (std::uint32_t s : out.Source)
+    {
+      uniformLeft += this->Kind[s] == 1;
+      clusteredLeft += this->Kind[s] == 2;
+      inliersKept += this->Kind[s] == 0;
+    }
+    row.Error = dmlsbench::Summarize(this->Truth.Distances(out.Points));
+    // Coverage: true-surface samples farther than 2x the spacing from every output point.
+    std::size_t uncovered = this->Reference.size();
+    if (!out.Points.empty())
+    {
+      uncovered = 0;
+      const dmls::KdTree outTree(out.Points);
+      for (const auto& r : this->Reference)
+      {
+        double d2;
+        outTree.Nearest(r, &d2);
+        uncovered += d2 > 4.0 * this->Spacing * this->Spacing;
+      }
+    }
+    row.Ratio = out.Points.empty() ? 0.0 : row.Error.Rms / this->NoisyRms;
+    row.UniformSurviving = this->UniformCount ? double(uniformLeft) / this->UniformCount : 0.0;
+    row.ClusteredSurviving =
+      this->ClusteredCount ? double(clusteredLeft) / this->ClusteredCount : 0.0;
+    row.TrueLost = 1.0 - double(inliersKept) / this->InlierCount;
+    row.Uncovered = double(uncovered) / this->Reference.size();
+    return row;
+  }
+
+  double NoisyRms = 0.0;
+
+private:
+  const dmlsbench::GroundTruth& Truth;
+  const std::vector<std::uint8_t>& Kind;
+  std::vector<dmls::Vec3> Reference;
+  double Spacing = 0.0;
+  std::size_t InlierCount = 0, UniformCount = 0, ClusteredCount = 0;
+};
+
+double Median(std::vector<double> values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+std::vector<dmls::Vec3> ToVec3(const std::vector<std::array<double, 3>>& points)
+{
+  return std::vector<dmls::Vec3>(points.begin(), points.end());
+}
+
+/** The command line: options with values, flags, and bare file names. */
+struct Arguments
+{
+  std::map<std::string, std::string> Values;
+  std::vector<std::pair<std::string, double>> Settings;
+  std::vector<std::string> Files;
+  bool Header = false;
+
+  Arguments(int argc, char* argv[], int first)
+  {
+    for (int i = first; i < argc; ++i)
     {
       const std::string a = argv[i];
-      auto value = [&]() -> std::string
+      if (a == "--header")
+      {
+        this->Header = true;
+      }
+      else if (a.rfind("--", 0) == 0)
       {
         if (i + 1 >= argc)
         {
           throw std::runtime_error("missing value for " + a);
         }
-        return argv[++i];
-      };
-      if (a == "--mesh")
-        mesh = value();
-      else if (a == "--samples")
-        spec.Samples = std::stoul(value());
-      else if (a == "--noise")
-        spec.NoiseFraction = std::stod(value());
-      else if (a == "--uniform")
-        spec.UniformOutliers = std::stod(value());
-      else if (a == "--clustered")
-        spec.ClusteredOutliers = std::stod(value());
-      else if (a == "--seed")
-        spec.Seed = std::stoull(value());
-      else if (a == "--methods")
-        methods = value();
-      else if (a == "--label")
-        label = value();
-      else if (a == "--header")
-        header = true;
-      else if (a == "--set")
-      {
-        const std::string kv = value();
-        const auto eq = kv.find('=');
-        SetParameter(parameters, kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
-      }
-      else
-        throw std::runtime_error("unknown argument " + a);
-    }
-    if (mesh.empty())
-    {
-      throw std::runtime_error("--mesh is required");
-    }
-    const dmlsbench::GroundTruth truth(mesh);
-    const dmlsbench::NoisyCase c = truth.Make(spec);
-    std::vector<dmls::Vec3> inliers;
-    std::size_t uniformCount = 0, clusteredCount = 0;
-    for (std::size_t i = 0; i < c.Points.size(); ++i)
-    {
-      if (c.Kind[i] == 0)
-        inliers.push_back(c.Points[i]);
-      uniformCount += c.Kind[i] == 1;
-      clusteredCount += c.Kind[i] == 2;
-    }
-    const double noisyRms = dmlsbench::Summarize(truth.Distances(inliers)).Rms;
-    const std::vector<dmls::Vec3> reference = truth.Sample(spec.Samples, spec.Seed + 7);
-    const double spacing = MeanSpacing(reference);
-    const dmls::KdTree referenceTree(reference);
-    if (header)
-    {
-      std::cout << "label\tmesh\tsamples\tnoise\tuniform\tclustered\tmethod\tratio\trms\tp99\tmax\t"
-                   "uniform_surviving\tclustered_surviving\ttrue_lost\tuncovered\tseconds\tnote\n";
-    }
-    std::stringstream list(methods);
-    std::string method;
-    while (std::getline(list, method, ','))
-    {
-      Output out;
-      if (method == "dmls")
-        out = RunDelaunayMLS(c, parameters);
-      else if (method.rfind("knn", 0) == 0)
-        out = RunKnnMLS(c, std::stoi(method.substr(3)));
-      else if (method.rfind("sor+jet", 0) == 0)
-        out = RunJet(c, std::stoi(method.substr(7)), true);
-      else if (method.rfind("jet", 0) == 0)
-        out = RunJet(c, std::stoi(method.substr(3)), false);
-      else if (method == "delaunay")
-        out = RunDelaunayOnly(c);
-      else
-        throw std::runtime_error("unknown method " + method);
-      std::size_t uniformLeft = 0, clusteredLeft = 0, inliersKept = 0;
-      for (std::uint8_t k : out.Kind)
-      {
-        uniformLeft += k == 1;
-        clusteredLeft += k == 2;
-        inliersKept += k == 0;
-      }
-      const auto stats = dmlsbench::Summarize(truth.Distances(out.Points));
-      // Coverage: true-surface samples farther than 2x the spacing from every output point.
-      std::size_t uncovered = 0;
-      if (!out.Points.empty())
-      {
-        const dmls::KdTree outTree(out.Points);
-        for (const auto& r : reference)
+        const std::string v = argv[++i];
+        if (a == "--set")
         {
-          double d2;
-          outTree.Nearest(r, &d2);
-          uncovered += d2 > 4.0 * spacing * spacing;
+          const auto eq = v.find('=');
+          if (eq == std::string::npos)
+          {
+            throw std::runtime_error("--set wants key=value, not " + v);
+          }
+          this->Settings.emplace_back(v.substr(0, eq), std::stod(v.substr(eq + 1)));
+        }
+        else
+        {
+          this->Values[a.substr(2)] = v;
         }
       }
       else
       {
-        uncovered = reference.size();
+        this->Files.push_back(a);
       }
-      std::printf("%s\t%s\t%zu\t%.4f\t%.3f\t%.3f\t%s\t%.3f\t%.3g\t%.3g\t%.3g\t%.4f\t%.4f\t%.4f\t%."
-                  "4f\t%.3f\t%s\n",
-        label.c_str(),
-        mesh.substr(mesh.find_last_of('/') + 1).c_str(),
-        spec.Samples,
-        spec.NoiseFraction,
-        spec.UniformOutliers,
-        spec.ClusteredOutliers,
-        method.c_str(),
-        out.Points.empty() ? 0.0 : stats.Rms / noisyRms,
-        stats.Rms,
-        stats.P99,
-        stats.Max,
-        uniformCount ? double(uniformLeft) / uniformCount : 0.0,
-        clusteredCount ? double(clusteredLeft) / clusteredCount : 0.0,
-        method == "delaunay" ? 0.0 : 1.0 - double(inliersKept) / inliers.size(),
-        double(uncovered) / reference.size(),
-        out.Seconds,
-        out.Note.c_str());
-      std::fflush(stdout);
     }
+  }
+
+  std::string Get(const std::string& key, const std::string& fallback = std::string()) const
+  {
+    const auto it = this->Values.find(key);
+    return it == this->Values.end() ? fallback : it->second;
+  }
+
+  std::string Require(const std::string& key) const
+  {
+    const std::string v = this->Get(key);
+    if (v.empty())
+    {
+      throw std::runtime_error("--" + key + " is required");
+    }
+    return v;
+  }
+
+  void Only(std::initializer_list<const char*> allowed, bool files = false) const
+  {
+    for (const auto& kv : this->Values)
+    {
+      if (std::none_of(
+            allowed.begin(), allowed.end(), [&](const char* a) { return kv.first == a; }))
+      {
+        throw std::runtime_error("unknown option --" + kv.first);
+      }
+    }
+    if (!files && !this->Files.empty())
+    {
+      throw std::runtime_error("unexpected argument " + this->Files.front());
+    }
+  }
+
+  dmlsbench::CaseSpec Spec() const
+  {
+    dmlsbench::CaseSpec spec;
+    spec.Samples = std::stoul(this->Get("samples", "20000"));
+    spec.NoiseFraction = std::stod(this->Get("noise", "0.005"));
+    spec.UniformOutliers = std::stod(this->Get("uniform", "0"));
+    spec.ClusteredOutliers = std::stod(this->Get("clustered", "0"));
+    spec.Seed = std::stoull(this->Get("seed", "1"));
+    return spec;
+  }
+
+  dmls::PipelineParameters Parameters() const
+  {
+    dmls::PipelineParameters parameters;
+    for (const auto& kv : this->Settings)
+    {
+      SetParameter(parameters, kv.first, kv.second);
+    }
+    return parameters;
+  }
+};
+
+std::string BaseName(const std::string& path)
+{
+  return path.substr(path.find_last_of('/') + 1);
+}
+
+int Make(const Arguments& args)
+{
+  args.Only({ "mesh", "samples", "noise", "uniform", "clustered", "seed", "out" });
+  const dmlsbench::GroundTruth truth(args.Require("mesh"));
+  const dmlsbench::NoisyCase c = truth.Make(args.Spec());
+  dmlsbench::files::Cloud cloud;
+  cloud.Points.assign(c.Points.begin(), c.Points.end());
+  cloud.Kind = c.Kind;
+  dmlsbench::files::WriteCloud(args.Require("out"), cloud);
+  std::printf("points=%zu\tspacing=%.9g\tsigma=%.9g\tdiagonal=%.9g\n",
+    c.Points.size(),
+    CgalSpacing(c.Points),
+    c.Sigma,
+    c.Diagonal);
+  return 0;
+}
+
+int Info(const Arguments& args)
+{
+  args.Only({ "cloud" });
+  const auto cloud = dmlsbench::files::ReadCloud(args.Require("cloud"));
+  const auto points = ToVec3(cloud.Points);
+  dmls::Vec3 low = points.empty() ? dmls::Vec3{ 0, 0, 0 } : points.front(), high = low;
+  for (const auto& p : points)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      low[a] = std::min(low[a], p[a]);
+      high[a] = std::max(high[a], p[a]);
+    }
+  }
+  std::printf("points=%zu\tspacing=%.9g\tdiagonal=%.9g\n",
+    points.size(),
+    points.size() > 6 ? CgalSpacing(points) : 0.0,
+    dmls::Distance(low, high));
+  return 0;
+}
+
+int Run(const Arguments& args)
+{
+  args.Only({ "method", "cloud", "out" });
+  const auto cloud = dmlsbench::files::ReadCloud(args.Require("cloud"));
+  const std::string method = args.Require("method");
+  const Output out = RunMethod(method, ToVec3(cloud.Points), cloud.Kind, args.Parameters());
+  dmlsbench::files::Result result;
+  result.Points.assign(out.Points.begin(), out.Points.end());
+  result.Source = out.Source;
+  dmlsbench::files::WriteResult(args.Require("out"), result);
+  std::printf(
+    "seconds=%.6f\tkept=%zu\tnote=%s\n", out.Seconds, out.Points.size(), out.Note.c_str());
+  return 0;
+}
+
+int Measure(const Arguments& args)
+{
+  args.Only({ "mesh", "cloud", "seed" }, true);
+  const auto cloud = dmlsbench::files::ReadCloud(args.Require("cloud"));
+  const auto points = ToVec3(cloud.Points);
+  std::unique_ptr<dmlsbench::GroundTruth> truth;
+  std::unique_ptr<Yardstick> yardstick;
+  if (!args.Get("mesh").empty())
+  {
+    truth.reset(new dmlsbench::GroundTruth(args.Get("mesh")));
+    yardstick.reset(new Yardstick(*truth, points, cloud.Kind, std::stoull(args.Get("seed", "1"))));
+  }
+  std::printf("file\tkept\tratio\trms\tmean\tp99\tmax\tuniform_surviving\tclustered_surviving\t"
+              "true_lost\tuncovered\tmove_median\tmove_rms\tmove_p99\tmove_max\n");
+  for (const std::string& file : args.Files)
+  {
+    const auto result = dmlsbench::files::ReadResult(file);
+    Output out;
+    out.Points = ToVec3(result.Points);
+    out.Source = result.Source;
+    for (std::uint32_t s : out.Source)
+    {
+      if (s >= points.size())
+      {
+        throw std::runtime_error(file + " refers to input point " + std::to_string(s));
+      }
+    }
+    // How far each output point is from the input point it came from.
+    std::vector<double> distances(out.Points.size());
+    for (std::size_t i = 0; i < out.Points.size(); ++i)
+    {
+      distances[i] = dmls::Distance(out.Points[i], points[out.Source[i]]);
+    }
+    const auto moved = dmlsbench::Summarize(distances);
+    std::printf("%s\t%zu\t", BaseName(file).c_str(), out.Points.size());
+    if (yardstick)
+    {
+      const auto row = yardstick->Measure(out);
+      std::printf("%.4f\t%.4g\t%.4g\t%.4g\t%.4g\t%.4f\t%.4f\t%.4f\t%.4f\t",
+        row.Ratio,
+        row.Error.Rms,
+        row.Error.Mean,
+        row.Error.P99,
+        row.Error.Max,
+        row.UniformSurviving,
+        row.ClusteredSurviving,
+        row.TrueLost,
+        row.Uncovered);
+    }
+    else
+    {
+      std::printf("nan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t");
+    }
+    std::printf("%.4g\t%.4g\t%.4g\t%.4g\n", Median(distances), moved.Rms, moved.P99, moved.Max);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+/** The original all-in-one mode. */
+int Legacy(const Arguments& args)
+{
+  args.Only({ "mesh", "samples", "noise", "uniform", "clustered", "seed", "methods", "label" });
+  const std::string mesh = args.Require("mesh");
+  const dmlsbench::CaseSpec spec = args.Spec();
+  const dmls::PipelineParameters parameters = args.Parameters();
+  const dmlsbench::GroundTruth truth(mesh);
+  const dmlsbench::NoisyCase c = truth.Make(spec);
+  const Yardstick yardstick(truth, c.Points, c.Kind, spec.Seed);
+  if (args.Header)
+  {
+    std::cout << "label\tmesh\tsamples\tnoise\tuniform\tclustered\tmethod\tratio\trms\tp99\tmax\t"
+                 "uniform_surviving\tclustered_surviving\ttrue_lost\tuncovered\tseconds\tnote\n";
+  }
+  std::stringstream list(args.Get("methods", "dmls"));
+  std::string method;
+  while (std::getline(list, method, ','))
+  {
+    const Output out = RunMethod(method, c.Points, c.Kind, parameters);
+    const auto row = yardstick.Measure(out);
+    std::printf("%s\t%s\t%zu\t%.4f\t%.3f\t%.3f\t%s\t%.3f\t%.3g\t%.3g\t%.3g\t%.4f\t%.4f\t%.4f\t%."
+                "4f\t%.3f\t%s\n",
+      args.Get("label").c_str(),
+      BaseName(mesh).c_str(),
+      spec.Samples,
+      spec.NoiseFraction,
+      spec.UniformOutliers,
+      spec.ClusteredOutliers,
+      method.c_str(),
+      row.Ratio,
+      row.Error.Rms,
+      row.Error.P99,
+      row.Error.Max,
+      row.UniformSurviving,
+      row.ClusteredSurviving,
+      method == "delaunay" ? 0.0 : row.TrueLost,
+      row.Uncovered,
+      out.Seconds,
+      out.Note.c_str());
+    std::fflush(stdout);
+  }
+  return 0;
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  try
+  {
+    const std::string command = argc > 1 ? argv[1] : "";
+    if (command == "make")
+      return Make(Arguments(argc, argv, 2));
+    if (command == "info")
+      return Info(Arguments(argc, argv, 2));
+    if (command == "run")
+      return Run(Arguments(argc, argv, 2));
+    if (command == "measure")
+      return Measure(Arguments(argc, argv, 2));
+    return Legacy(Arguments(argc, argv, 1));
   }
   catch (const std::exception& e)
   {
     std::cerr << "dmls_benchmark: error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
 }
