@@ -29,6 +29,9 @@ if (DELAUNAYMLS_WRAP_PYTHON)
   add_test(NAME python.plugin_xml_defaults
     COMMAND "${Python3_EXECUTABLE}" "${_dmls_here}/TestPluginXMLDefaults.py"
             "${PROJECT_SOURCE_DIR}/Plugin/DelaunayMLS.xml")
+  add_test(NAME python.plugin_xml_hints
+    COMMAND "${Python3_EXECUTABLE}" "${_dmls_here}/TestPluginXMLDefaults.py" --hints
+            "${PROJECT_SOURCE_DIR}/Plugin/DelaunayMLS.xml")
 
   foreach (_check IN ITEMS smoothing outliers normals)
     add_test(NAME python.sphere_${_check}
@@ -43,7 +46,7 @@ if (DELAUNAYMLS_WRAP_PYTHON)
       COMMAND "${Python3_EXECUTABLE}" "${_dmls_here}/TestProgressAbort.py" ${_filter})
   endforeach ()
 
-  set(_dmls_python_tests python.plugin_xml_defaults
+  set(_dmls_python_tests python.plugin_xml_defaults python.plugin_xml_hints
     python.sphere_smoothing python.sphere_outliers python.sphere_normals python.default_cloud_outliers
     python.progress_abort.smoothing python.progress_abort.classifier
     python.progress_abort.preliminary_surface python.progress_abort.kernel_mls)

@@ -5,14 +5,16 @@
 Plain Python (no ParaView session):
 
     PYTHONPATH=<build>/lib/python3.11/site-packages:/usr/lib/python3/dist-packages \\
-        /usr/bin/python3 TestPluginXMLDefaults.py Plugin/DelaunayMLS.xml
+        /usr/bin/python3 TestPluginXMLDefaults.py [--hints] Plugin/DelaunayMLS.xml
 
 For every SourceProxy: its class exists in the delaunaymls package; every
 property command is a setter of that class with a matching getter; the XML
 default equals the default of a newly created C++ object and lies inside the
 property's range, enumeration or boolean domain; each enumeration value is
 accepted by the setter. (pvpython cannot see the C++ defaults: creating a proxy
-pushes the XML defaults onto the object.)
+pushes the XML defaults onto the object.) With --hints: the per-port display
+hints name existing ports, and <Representation> is not given a representation
+type such as "Points" (ParaView then cannot show that port).
 """
 import math
 import os
@@ -66,7 +68,38 @@ def check_property(proxy_name, cls, element):
             checker.check(default in (0.0, 1.0), "%s: boolean default %r" % (label, default))
 
 
+# Representation types of a render view's geometry representation: the values
+# of a <RepresentationType> hint. A <Representation> hint names a proxy of the
+# "representations" group instead, and ParaView fails to show the port when
+# that proxy does not exist.
+REPRESENTATION_TYPES = {"Points", "Surface", "Wireframe", "Outline", "Surface With Edges", "Point Gaussian",
+                        "Feature Edges", "3D Glyphs", "Slice", "Volume"}
+
+
+def check_hints(root):
+    """Every per-port display hint of every proxy is well formed."""
+    for proxy in root.findall("./ProxyGroup/SourceProxy"):
+        name = proxy.get("name")
+        ports = {int(p.get("index")) for p in proxy.findall("OutputPort")} or {0}
+        for hint in proxy.findall("./Hints/*"):
+            if hint.tag not in ("Representation", "RepresentationType"):
+                continue
+            port = int(hint.get("port", "0"))
+            checker.check(port in ports, "%s: <%s port=%d> names an output port" % (name, hint.tag, port))
+            kind = hint.get("type")
+            if hint.tag == "Representation":
+                checker.check(kind not in REPRESENTATION_TYPES,
+                              "%s: <Representation type=%r port=%d> names a representation proxy, not a "
+                              "representation type (that is <RepresentationType>)" % (name, kind, port))
+            else:
+                checker.check(kind in REPRESENTATION_TYPES,
+                              "%s: <RepresentationType type=%r port=%d> is a representation type" % (name, kind, port))
+
+
 def main():
+    if sys.argv[1] == "--hints":
+        check_hints(ElementTree.parse(sys.argv[2]).getroot())
+        checker.finish()
     xml_file = sys.argv[1]
     root = ElementTree.parse(xml_file).getroot()
     proxies = root.findall("./ProxyGroup/SourceProxy")
