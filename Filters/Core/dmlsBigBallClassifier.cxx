@@ -8,6 +8,7 @@
 #include "dmlsPreparedCloud.h"
 
 #include <algorithm>
+#include <chrono>
 #include <deque>
 #include <queue>
 #include <sstream>
@@ -112,11 +113,20 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
 {
   parameters.Validate();
   Classification result;
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&clock]()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - clock).count();
+    clock = now;
+    return seconds;
+  };
   const std::size_t n = points.size();
   result.Labels.assign(n, PointLabel::SmallBallsOnly);
   result.InsideDirection.assign(n, Vec3{ 0.0, 0.0, 0.0 });
   result.MeanNeighborDistance = MeanNeighborDistances(
     points, parameters.KNeighbors, parameters.Threads, SubRange(progress, 0.0, 0.15));
+  result.SpacingSeconds = lap();
   if (n < 5 || AffineDimension(points) < 3)
   {
     result.Warnings.push_back("the points do not span 3D (fewer than 5 points, or all collinear or "
@@ -127,6 +137,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   cgal::Delaunay triangulation;
   cgal::Triangulate(points, triangulation, SubRange(progress, 0.15, 0.55));
   Report(progress, 0.55);
+  result.DelaunaySeconds = lap();
   if (triangulation.dimension() < 3)
   {
     result.Warnings.push_back(
@@ -368,6 +379,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
     }
   };
 
+  result.BallsSeconds = lap();
   std::vector<std::uint8_t> outer(cellCount, 0);
   if (parameters.Labeling == LabelingMethod::Walk)
   {
@@ -429,6 +441,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   const std::vector<std::uint8_t>& orientationOuter =
     parameters.Labeling == LabelingMethod::Walk ? sideOuter : outer;
   Report(progress, 0.9);
+  result.LabelSeconds = lap();
 
   result.Balls.reserve(cellCount);
   for (std::size_t c = 0; c < cellCount; ++c)

@@ -81,6 +81,8 @@ struct Classification
   std::size_t SeedCount = 0;
   /** True when the points span 3D and the classification ran. */
   bool Valid = false;
+  /** Wall time of the steps: neighbour spacing, Delaunay, balls, labels. */
+  double SpacingSeconds = 0.0, DelaunaySeconds = 0.0, BallsSeconds = 0.0, LabelSeconds = 0.0;
   WarningList Warnings;
 };
 

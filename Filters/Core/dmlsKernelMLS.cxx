@@ -118,7 +118,14 @@ Fit FitAndProject(const Vec3& x,
         const double u = d.dot(e1) / scale, v = d.dot(e2) / scale;
         Eigen::Matrix<double, 6, 1> phi;
         phi << 1.0, u, v, u * u, u * v, v * v;
-        normalMatrix.selfadjointView<Eigen::Lower>().rankUpdate(phi, weights[j]);
+        for (int r = 0; r < 6; ++r)
+        {
+          const double wr = weights[j] * phi(r);
+          for (int c = 0; c <= r; ++c)
+          {
+            normalMatrix(r, c) += wr * phi(c);
+          }
+        }
         rhs += (weights[j] * d.dot(n)) * phi;
       }
       const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normalMatrix);
