@@ -171,9 +171,9 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Point Cloud Cleaning"/>
-        <Representation view="RenderView" type="Points" port="0"/>
-        <Representation view="RenderView" type="Points" port="2"/>
-        <Representation view="RenderView" type="Points" port="4"/>
+        <RepresentationType view="RenderView" type="Points" port="0"/>
+        <RepresentationType view="RenderView" type="Points" port="2"/>
+        <RepresentationType view="RenderView" type="Points" port="4"/>
       </Hints>
     </SourceProxy>
 
@@ -233,8 +233,8 @@ threshold BallLabel = 2 to see the inner balls (the paper's Fig. 1).
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Point Cloud Cleaning"/>
-        <Representation view="RenderView" type="Points" port="0"/>
-        <Representation view="RenderView" type="Points" port="1"/>
+        <RepresentationType view="RenderView" type="Points" port="0"/>
+        <RepresentationType view="RenderView" type="Points" port="1"/>
       </Hints>
     </SourceProxy>
 
@@ -367,8 +367,8 @@ Surface.
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Point Cloud Cleaning"/>
-        <Representation view="RenderView" type="Points" port="0"/>
-        <Representation view="RenderView" type="Points" port="2"/>
+        <RepresentationType view="RenderView" type="Points" port="0"/>
+        <RepresentationType view="RenderView" type="Points" port="2"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
