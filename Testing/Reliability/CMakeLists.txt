@@ -3,13 +3,15 @@
 # Reliability: a soak of the all-in-one filter (memory and repeatability),
 # input kinds and shapes beyond Testing/Cxx/TestDegenerateInputs, and the fuzz
 # targets of Testing/Fuzz with their corpus and regression inputs.
-foreach (_dmls_test TestSoak)
+foreach (_dmls_test TestSoak TestInputKinds)
   add_executable(${_dmls_test} ${_dmls_test}.cxx)
   target_link_libraries(${_dmls_test} PRIVATE DelaunayMLS::DelaunayMLS VTK::CommonCore
     VTK::CommonDataModel VTK::CommonExecutionModel)
 endforeach ()
 add_test(NAME reliability.soak COMMAND TestSoak)
-set_tests_properties(reliability.soak PROPERTIES LABELS "reliability" TIMEOUT 900)
+add_test(NAME reliability.input_kinds COMMAND TestInputKinds)
+set_tests_properties(reliability.soak reliability.input_kinds PROPERTIES LABELS "reliability"
+  TIMEOUT 900)
 # KNOWN BUG, expected to pass once fixed, then enable it: the preliminary
 # surface's triangles take their vertex order from CGAL's cells
 # (Filters/Core/dmlsCoconeSurface.cxx, candidate triangles), whose layout follows
@@ -19,5 +21,12 @@ set_tests_properties(reliability.soak PROPERTIES LABELS "reliability" TIMEOUT 90
 add_test(NAME reliability.soak.surface_order COMMAND TestSoak --strict-surfaces)
 set_tests_properties(reliability.soak.surface_order PROPERTIES LABELS "reliability;known-bug"
   TIMEOUT 900 DISABLED TRUE)
+# KNOWN BUGS, expected to pass once fixed, then enable it (see KnownBugs() in
+# TestInputKinds.cxx): NaN points of a passed-through input land on port 0, a
+# 100x denser patch gets the rest of the surface removed with the default
+# SparseSampleFactor, noise larger than the feature size gives no warning.
+add_test(NAME reliability.input_kinds.known_bugs COMMAND TestInputKinds --known-bugs)
+set_tests_properties(reliability.input_kinds.known_bugs PROPERTIES
+  LABELS "reliability;known-bug" TIMEOUT 900 DISABLED TRUE)
 
 add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../Fuzz" "${CMAKE_CURRENT_BINARY_DIR}/Fuzz")
