@@ -19,6 +19,7 @@
 #include "BenchmarkFiles.h"
 
 #include "dmlsKdTree.h"
+#include "dmlsParallel.h"
 #include "dmlsPipeline.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -328,15 +329,26 @@ Output RunMethod(const std::string& method,
 double MeanSpacing(const std::vector<dmls::Vec3>& points)
 {
   const dmls::KdTree tree(points);
-  double sum = 0.0;
-  std::vector<std::pair<double, dmls::KdTree::Index>> nn;
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    tree.KNearest(points[i], 5, nn, static_cast<std::int64_t>(i));
-    for (const auto& x : nn)
+  std::vector<double> sums(points.size(), 0.0);
+  dmls::ParallelFor(points.size(),
+    0,
+    [&](std::size_t begin, std::size_t end)
     {
-      sum += std::sqrt(x.first);
-    }
+      std::vector<std::pair<double, dmls::KdTree::Index>> nn;
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        tree.KNearest(points[i], 5, nn, static_cast<std::int64_t>(i));
+        for (const auto& x : nn)
+        {
+          sums[i] += std::sqrt(x.first);
+        }
+      }
+    },
+    {});
+  double sum = 0.0;
+  for (double v : sums)
+  {
+    sum += v;
   }
   return sum / (5.0 * points.size());
 }
@@ -399,14 +411,21 @@ public:
     std::size_t uncovered = this->Reference.size();
     if (!out.Points.empty())
     {
-      uncovered = 0;
       const dmls::KdTree outTree(out.Points);
-      for (const auto& r : this->Reference)
-      {
-        double d2;
-        outTree.Nearest(r, &d2);
-        uncovered += d2 > 4.0 * this->Spacing * this->Spacing;
-      }
+      std::vector<std::uint8_t> far(this->Reference.size(), 0);
+      dmls::ParallelFor(this->Reference.size(),
+        0,
+        [&](std::size_t begin, std::size_t end)
+        {
+          for (std::size_t i = begin; i < end; ++i)
+          {
+            double d2;
+            outTree.Nearest(this->Reference[i], &d2);
+            far[i] = d2 > 4.0 * this->Spacing * this->Spacing;
+          }
+        },
+        {});
+      uncovered = std::count(far.begin(), far.end(), std::uint8_t(1));
     }
     row.Ratio = out.Points.empty() ? 0.0 : row.Error.Rms / this->NoisyRms;
     row.UniformSurviving = this->UniformCount ? double(uniformLeft) / this->UniformCount : 0.0;
