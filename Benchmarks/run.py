@@ -448,8 +448,8 @@ def main():
                        largest_without=["knn20"])
         sweep = dict(models=["armadillo", "fandisk"], radii=[1, 1.5, 8, 12],
                      noises=[0.0025, 0.005, 0.01], outliers=[(0.0, 0.0)])
-        scan_methods = ["dmls", "knn20", "jet24", "sor+jet24", "bilateral40", "pcl-mls-r3",
-                        "pcl-sor+mls-r3"]
+        scan_methods = ["dmls", "knn20", "jet24", "sor+jet24", "bilateral40", "bilateral120",
+                        "pcl-mls-r3", "pcl-sor+mls-r3"]
     if args.models:
         grid_models = [m for m in args.models.split(",") if m in MODELS]
         sweep["models"] = [m for m in sweep["models"] if m in grid_models]
