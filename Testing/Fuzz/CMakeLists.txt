@@ -49,12 +49,22 @@ target_link_libraries(dmls_fuzz_filter PRIVATE DelaunayMLS::DelaunayMLS VTK::Com
 
 # libFuzzer runs a folder as a corpus: -runs=0 executes each input once and
 # stops. The replay driver ignores the option and runs the folder's files.
+#   corpus/<target>       the seeds (make_seeds.py)
+#   regressions/<target>  inputs that once crashed or broke an invariant
+#   known-bugs/<target>   inputs of bugs not fixed yet: run with DMLS_FUZZ_STRICT
+#                         (the targets then check those bugs too), disabled
+#                         until fixed; enable the test with the fix.
 foreach (_name ply xyz pipeline filter)
-  foreach (_set corpus regressions)
+  foreach (_set corpus regressions known-bugs)
     set(_dir "${CMAKE_CURRENT_SOURCE_DIR}/${_set}/${_name}")
     if (IS_DIRECTORY "${_dir}")
-      add_test(NAME fuzz.${_name}.${_set} COMMAND dmls_fuzz_${_name} -runs=0 "${_dir}")
-      set_tests_properties(fuzz.${_name}.${_set} PROPERTIES LABELS "fuzz" TIMEOUT 600)
+      set(_test fuzz.${_name}.${_set})
+      add_test(NAME ${_test} COMMAND dmls_fuzz_${_name} -runs=0 "${_dir}")
+      set_tests_properties(${_test} PROPERTIES LABELS "fuzz" TIMEOUT 600)
+      if (_set STREQUAL "known-bugs")
+        set_tests_properties(${_test} PROPERTIES LABELS "fuzz;known-bug"
+          ENVIRONMENT "DMLS_FUZZ_STRICT=1" DISABLED TRUE)
+      endif ()
     endif ()
   endforeach ()
 endforeach ()

@@ -176,15 +176,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   vtkPolyData* outliers = filter->GetOutput(2);
   if (n > 0 && !smoothed->GetPointData()->GetArray("SpreadRadius"))
   {
-    // Passed through unchanged (degenerate input): every point on port 0 at its
-    // input position, NaN/Inf ones included, and nothing else.
-    Expect(smoothed->GetNumberOfPoints() == n && outliers->GetNumberOfPoints() == 0,
-      "a pass-through output does not hold the input");
-    const std::vector<vtkIdType> ids = CheckPointPort(smoothed, cloud, true);
+    // Passed through unchanged (degenerate input): the points at their input
+    // positions, in input order. The README puts NaN/Inf points on the
+    // Outliers port; today they stay on port 0 with the others (a known bug,
+    // checked with DMLS_FUZZ_STRICT).
+    std::vector<vtkIdType> all, finite, nonFinite;
     for (vtkIdType i = 0; i < n; ++i)
     {
-      Expect(ids[i] == i, "a pass-through output is not in input order");
+      all.push_back(i);
+      const bool ok =
+        std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) && std::isfinite(xyz[3 * i + 2]);
+      (ok ? finite : nonFinite).push_back(i);
     }
+    const std::vector<vtkIdType> onZero = CheckPointPort(smoothed, cloud, true);
+    const std::vector<vtkIdType> onTwo = CheckPointPort(outliers, cloud, true);
+    const bool documented = onZero == finite && onTwo == nonFinite;
+    const bool everything = onZero == all && onTwo.empty();
+    Expect(documented || everything, "a passed-through output does not hold the input in order");
+    Expect(documented || !dmlsfuzz::Strict() || nonFinite.empty(),
+      "a passed-through input keeps its NaN/Inf points on port 0");
     return 0;
   }
   const std::vector<vtkIdType> kept = CheckPointPort(smoothed, cloud, false);

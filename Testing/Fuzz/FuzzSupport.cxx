@@ -19,6 +19,12 @@ void Fail(const std::string& what)
   std::abort();
 }
 
+bool Strict()
+{
+  static const bool strict = std::getenv("DMLS_FUZZ_STRICT") != nullptr;
+  return strict;
+}
+
 std::uint8_t ByteReader::Byte()
 {
   return this->Position < this->Size ? this->Data[this->Position++] : 0;

@@ -18,6 +18,13 @@ namespace dmlsfuzz
 /** Prints what broke and aborts: libFuzzer saves the input as a crash. */
 [[noreturn]] void Fail(const std::string& what);
 
+/**
+ * True when DMLS_FUZZ_STRICT is set: the targets then also check what is known
+ * to be broken (see Testing/Fuzz/known-bugs), so that those inputs fail until
+ * it is fixed while the fuzzers look for new problems without it.
+ */
+bool Strict();
+
 /** Fails unless `condition` holds. */
 inline void Expect(bool condition, const char* what)
 {

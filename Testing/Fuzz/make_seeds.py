@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 # SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""Writes the seed corpus of the fuzz targets into corpus/<target>/.
+"""Writes the seed corpus of the fuzz targets into corpus/<target>/, and the
+inputs of known bugs into known-bugs/<target>/.
 
-Small valid files and byte strings that reach deep into each target; the
-fuzzer mutates them. Run from anywhere: python3 Testing/Fuzz/make_seeds.py
+Seeds are small valid files and byte strings that reach deep into each
+target; the fuzzer mutates them. Run from anywhere:
+python3 Testing/Fuzz/make_seeds.py
 """
 import os
 import random
@@ -13,8 +15,8 @@ import struct
 HERE = os.path.dirname(os.path.abspath(__file__))
 
 
-def write(target, name, data):
-    folder = os.path.join(HERE, "corpus", target)
+def write(target, name, data, kind="corpus"):
+    folder = os.path.join(HERE, kind, target)
     os.makedirs(folder, exist_ok=True)
     if isinstance(data, str):
         data = data.encode("utf-8")
@@ -141,7 +143,25 @@ def cloud_seeds():
         write("filter", name, bytes([rng.randrange(16)]) + data)
 
 
+def known_bug_inputs():
+    """Inputs that fail with DMLS_FUZZ_STRICT until the bug they show is fixed."""
+    rng = random.Random(7)
+    # Coordinates near the largest double: PrepareCloud's box centre overflows.
+    data = bytes([0, 0, 0, 0])
+    for _ in range(40):
+        data += struct.pack("<ddd", 1.0e308 + rng.random() * 7e307, rng.random() * 1e308, rng.random())
+    write("pipeline", "huge_coordinates", data, "known-bugs")
+    # Two runs (1 and 2 threads) orient the preliminary surface's triangles differently.
+    write("pipeline", "triangle_orientation", cloud_bytes(rng, 0, 0, 128, "sphere"), "known-bugs")
+    # Coplanar points and a NaN point: passed through with the NaN point on port 0.
+    data = bytes([0, 0, 0, 0, 3, 4])
+    for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0), (float("nan"), 0, 0)]:
+        data += struct.pack("<ddd", *p)
+    write("filter", "passthrough_nan", data + bytes([0]), "known-bugs")
+
+
 if __name__ == "__main__":
     ply_seeds()
     xyz_seeds()
     cloud_seeds()
+    known_bug_inputs()

@@ -8,7 +8,8 @@
 // size. The bounds were measured (see the comments) and given margin.
 //
 // TestInputKinds --known-bugs checks only what the documentation promises and
-// the code does not do yet (a ctest that is disabled until it is fixed).
+// the code does not do yet (a ctest that is disabled until it is fixed);
+// TestInputKinds SECTION... runs some parts only (see main).
 #include "ReliabilityClouds.h"
 
 #include "vtkDelaunayMLSSmoothing.h"
@@ -816,18 +817,36 @@ void KnownBugs()
 
 int main(int argc, char** argv)
 {
-  const bool knownBugs = argc > 1 && std::string(argv[1]) == "--known-bugs";
-  if (knownBugs)
+  // TestInputKinds [--known-bugs | SECTION...]: SECTION names one of the parts below.
+  const std::vector<std::pair<std::string, void (*)()>> sections = { { "types", DataSetTypes },
+    { "density", DensityVariation },
+    { "disjoint", DisjointObjects },
+    { "torus", TorusGenusOne },
+    { "scales", Scales },
+    { "point-data", PointData },
+    { "noise", NoiseAboveFeatureSize },
+    { "--known-bugs", KnownBugs } };
+  std::vector<std::string> chosen(argv + 1, argv + argc);
+  if (chosen.empty())
   {
-    KnownBugs();
-    return Finish();
+    for (const auto& section : sections)
+    {
+      if (section.first != "--known-bugs")
+      {
+        chosen.push_back(section.first);
+      }
+    }
   }
-  DataSetTypes();
-  DensityVariation();
-  DisjointObjects();
-  TorusGenusOne();
-  Scales();
-  PointData();
-  NoiseAboveFeatureSize();
+  for (const std::string& name : chosen)
+  {
+    const auto found = std::find_if(
+      sections.begin(), sections.end(), [&](const auto& section) { return section.first == name; });
+    if (found == sections.end())
+    {
+      std::printf("unknown section %s\n", name.c_str());
+      return 2;
+    }
+    found->second();
+  }
   return Finish();
 }

@@ -253,7 +253,13 @@ int main(int argc, char** argv)
   const bool strict = argc > 1 && std::string(argv[1]) == "--strict-surfaces";
   vtkObject::GlobalWarningDisplayOff(); // degenerate cases warn by design
   std::vector<SoakCase> cases = MakeCases();
+#ifdef DMLS_UNDER_ASAN
+  // Five times slower under the sanitizers: the repeatability checks keep every
+  // case and way of running, the memory check does not apply (below).
+  const int runs = 60;
+#else
   const int runs = 200;
+#endif
   const int warmUp = 2 * static_cast<int>(cases.size());
   const auto start = std::chrono::steady_clock::now();
 
@@ -309,7 +315,8 @@ int main(int argc, char** argv)
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("%d runs in %.1f s\n", runs, seconds);
-  Check(mismatches == 0, "identical input gives bitwise identical outputs in all 200 runs");
+  Check(mismatches == 0,
+    "identical input gives bitwise identical outputs in all " + std::to_string(runs) + " runs");
 
   // Memory: the median of the ten runs after the warm-up against the median of
   // the last ten and the peak after the warm-up.
