@@ -165,7 +165,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   conversion::Warn(this, result.Warnings);
   if (triangles.empty())
   {
-    conversion::PassThrough(input, smoothed);
+    conversion::PassThrough(input, cloud, smoothed, outliers);
     return 1;
   }
   conversion::BuildSmoothedOutputs(input, cloud, result, this->DropOutliers, smoothed, outliers);

@@ -280,15 +280,25 @@ void BuildSmoothedOutputs(vtkPointSet* input,
   }
 }
 
-void PassThrough(vtkPointSet* input, vtkPolyData* output)
+void PassThrough(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
+  vtkPolyData* output,
+  vtkPolyData* outliers)
 {
-  std::vector<vtkIdType> ids(static_cast<std::size_t>(input->GetNumberOfPoints()));
-  std::vector<dmls::Vec3> positions(ids.size());
+  std::vector<vtkIdType> kept, removed;
+  std::vector<dmls::Vec3> keptPositions, removedPositions;
   for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
   {
-    ids[i] = i;
-    input->GetPoint(i, positions[i].data());
+    dmls::Vec3 p;
+    input->GetPoint(i, p.data());
+    const bool usable = cloud.InputToUnique[i] >= 0;
+    (usable ? kept : removed).push_back(i);
+    (usable ? keptPositions : removedPositions).push_back(p);
   }
-  BuildPointOutput(input, ids, positions, output);
+  BuildPointOutput(input, kept, keptPositions, output);
+  if (outliers)
+  {
+    BuildPointOutput(input, removed, removedPositions, outliers);
+  }
 }
 } // namespace vtkDelaunayMLSConversion

@@ -72,8 +72,14 @@ void BuildSmoothedOutputs(vtkPointSet* input,
   vtkPolyData* smoothed,
   vtkPolyData* outliers);
 
-/** Input copied to a point output unchanged (the documented pass-through). */
-void PassThrough(vtkPointSet* input, vtkPolyData* output);
+/**
+ * The documented pass-through: every input point with usable coordinates on
+ * `output` unchanged, the others (NaN, Inf, beyond 1e300) on `outliers`.
+ */
+void PassThrough(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
+  vtkPolyData* output,
+  vtkPolyData* outliers);
 } // namespace vtkDelaunayMLSConversion
 
 #endif

@@ -111,7 +111,8 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   if (!result.Processed)
   {
     vtkWarningMacro("the input was passed through unchanged");
-    conversion::PassThrough(input, smoothed);
+    conversion::PassThrough(input, result.Cloud, smoothed, outliers);
+    this->NumberOfOutliers = outliers->GetNumberOfPoints();
     return 1;
   }
   conversion::BuildSmoothedOutputs(

@@ -403,9 +403,10 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     {
       v = (*used)[v];
     }
-    // Canonical rotation: smallest index first, orientation preserved.
-    const int first = static_cast<int>(std::min_element(tri.begin(), tri.end()) - tri.begin());
-    std::rotate(tri.begin(), tri.begin() + first, tri.end());
+    // Vertex ids in increasing order: CGAL's vertex order within a cell (hence
+    // a triangle's orientation) depends on the insertion order, this does not.
+    // Cocone gives no consistent orientation anyway.
+    std::sort(tri.begin(), tri.end());
     surface.Triangles.push_back(tri);
   }
   std::sort(surface.Triangles.begin(), surface.Triangles.end());

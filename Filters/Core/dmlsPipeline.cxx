@@ -89,7 +89,7 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   if (result.Cloud.NonFiniteCount > 0)
   {
     result.Warnings.push_back(std::to_string(result.Cloud.NonFiniteCount) +
-      " points with NaN or infinite coordinates were removed");
+      " points with NaN, infinite or huge (beyond 1e300) coordinates were removed");
   }
   const std::vector<Vec3>& points = result.Cloud.Points;
 

@@ -43,7 +43,10 @@ PreparedCloud PrepareCloud(const double* xyz, std::size_t count)
   for (std::size_t i = 0; i < count; ++i)
   {
     const Vec3 p{ xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] };
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    // Beyond 1e300 the local frame (centre, diagonal) would overflow: such
+    // coordinates are treated like NaN and reported.
+    const double limit = 1e300;
+    if (!(std::abs(p[0]) <= limit && std::abs(p[1]) <= limit && std::abs(p[2]) <= limit))
     {
       ++cloud.NonFiniteCount;
       continue;
@@ -72,8 +75,11 @@ PreparedCloud PrepareCloud(const double* xyz, std::size_t count)
       }
     }
     // The box centre, not the mean: it is exact to compute and outlier-proof enough.
-    cloud.Origin = 0.5 * (lo + hi);
-    const double diagonal = Distance(lo, hi);
+    cloud.Origin = 0.5 * lo + 0.5 * hi;
+    // Scaled so that the squares cannot overflow for coordinates up to 1e300.
+    const Vec3 extent = hi - lo;
+    const double largest = std::max({ extent[0], extent[1], extent[2] });
+    const double diagonal = largest > 0.0 ? largest * Norm((1.0 / largest) * extent) : 0.0;
     cloud.Scale = diagonal > 0.0 ? diagonal : 1.0;
   }
   cloud.Points.resize(unique.size());

@@ -21,7 +21,10 @@ struct PreparedCloud
 {
   /** Unique finite points in the local frame. */
   std::vector<Vec3> Points;
-  /** For each input point: its unique point, or -1 when its coordinates are not finite. */
+  /**
+   * For each input point: its unique point, or -1 when a coordinate is not
+   * finite or beyond +-1e300 (where the local frame would overflow).
+   */
   std::vector<std::int64_t> InputToUnique;
   /** For each unique point: the first input point that maps to it. */
   std::vector<std::int64_t> UniqueToInput;
