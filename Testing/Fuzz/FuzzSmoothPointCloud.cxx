@@ -40,25 +40,13 @@ void CheckResult(const dmls::SmoothingResult& result, const std::vector<double>&
     "unique + non-finite + duplicate points add up to the input");
   for (std::size_t i = 0; i < n; ++i)
   {
-    const bool finite =
-      std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) && std::isfinite(xyz[3 * i + 2]);
+    const bool finite = dmlsfuzz::Usable(&xyz[3 * i]);
     const std::int64_t u = cloud.InputToUnique[i];
     Expect(finite == (u >= 0), "exactly the non-finite input points have no unique point");
     Expect(u < static_cast<std::int64_t>(unique), "InputToUnique in range");
   }
-  // Known bug: PrepareCloud overflows for coordinates near the largest double
-  // (the box centre 0.5 * (lo + hi) becomes infinite and the points NaN).
-  bool huge = false;
-  for (double c : xyz)
-  {
-    huge = huge || (std::isfinite(c) && std::abs(c) > 8e307);
-  }
   for (std::size_t u = 0; u < unique; ++u)
   {
-    if (huge && !dmlsfuzz::Strict())
-    {
-      break;
-    }
     Expect(Finite(cloud.Points[u]), "prepared points are finite");
     Expect(std::abs(cloud.Points[u][0]) <= 1.0 && std::abs(cloud.Points[u][1]) <= 1.0 &&
         std::abs(cloud.Points[u][2]) <= 1.0,
@@ -150,7 +138,7 @@ void CheckSame(const dmls::SmoothingResult& a, const dmls::SmoothingResult& b)
   Expect(a.Processed == b.Processed, "thread count changes whether the input is processed");
   Expect(Unoriented(a.Surface.Triangles) == Unoriented(b.Surface.Triangles),
     "thread count changes the preliminary surface");
-  Expect(!dmlsfuzz::Strict() || a.Surface.Triangles == b.Surface.Triangles,
+  Expect(a.Surface.Triangles == b.Surface.Triangles,
     "a second run orients the preliminary surface's triangles differently");
   Expect(a.Sample == b.Sample, "thread count changes the sample");
   Expect(SameBits(a.Balls.MeanNeighborDistance, b.Balls.MeanNeighborDistance),

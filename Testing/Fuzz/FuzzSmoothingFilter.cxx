@@ -184,8 +184,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (vtkIdType i = 0; i < n; ++i)
     {
       all.push_back(i);
-      const bool ok =
-        std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) && std::isfinite(xyz[3 * i + 2]);
+      const bool ok = dmlsfuzz::Usable(&xyz[3 * i]);
       (ok ? finite : nonFinite).push_back(i);
     }
     const std::vector<vtkIdType> onZero = CheckPointPort(smoothed, cloud, true);
@@ -193,8 +192,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const bool documented = onZero == finite && onTwo == nonFinite;
     const bool everything = onZero == all && onTwo.empty();
     Expect(documented || everything, "a passed-through output does not hold the input in order");
-    Expect(documented || !dmlsfuzz::Strict() || nonFinite.empty(),
-      "a passed-through input keeps its NaN/Inf points on port 0");
+    Expect(
+      documented || nonFinite.empty(), "a passed-through input keeps its NaN/Inf points on port 0");
     return 0;
   }
   const std::vector<vtkIdType> kept = CheckPointPort(smoothed, cloud, false);
@@ -216,8 +215,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     for (vtkIdType i = 0; i < n; ++i)
     {
-      const bool finite =
-        std::isfinite(xyz[3 * i]) && std::isfinite(xyz[3 * i + 1]) && std::isfinite(xyz[3 * i + 2]);
+      const bool finite = dmlsfuzz::Usable(&xyz[3 * i]);
       const int expected = seen[i];
       if (parameters.Mls.DropOutliers || !finite)
       {

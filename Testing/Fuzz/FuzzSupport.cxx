@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "FuzzSupport.h"
 
+#include <cmath>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -83,5 +85,16 @@ void MemoryFile::Assign(const std::uint8_t* data, std::size_t size)
     }
     done += static_cast<std::size_t>(wrote);
   }
+}
+bool Usable(const double* xyz)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(std::abs(xyz[a]) <= 1e300))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 } // namespace dmlsfuzz

@@ -25,6 +25,13 @@ namespace dmlsfuzz
  */
 bool Strict();
 
+/**
+ * True when the algorithm layer uses the point: every coordinate finite and
+ * within +-1e300 (beyond, the local frame would overflow; such points are
+ * reported like NaN).
+ */
+bool Usable(const double* xyz);
+
 /** Fails unless `condition` holds. */
 inline void Expect(bool condition, const char* what)
 {
