@@ -60,7 +60,15 @@ cmake -S "$root" -B "$build" -G Ninja \
   -DPython3_EXECUTABLE=/usr/bin/python3 \
   "-DDELAUNAYMLS_TEST_DATA=$root/build/testdata" > "$root/build/asan-configure.log" 2>&1 ||
   { tail -40 "$root/build/asan-configure.log"; exit 1; }
-cmake --build "$build" -j 2 > "$root/build/asan-build.log" 2>&1 ||
+# Everything but the benchmark program, which BUILD_TESTING brings in whatever
+# DELAUNAYMLS_BUILD_BENCHMARKS says and which no test runs (its compile is the
+# longest of the build).
+targets=$(ninja -C "$build" -t targets all |
+  awk -F': ' '$2 ~ /^(CXX|C)_(EXECUTABLE|SHARED_LIBRARY|STATIC_LIBRARY|MODULE)_LINKER/ {print $1}' |
+  grep -v 'dmls_benchmark$' || true)
+[ -n "$targets" ] || targets=all
+# shellcheck disable=SC2086
+cmake --build "$build" -j 2 --target $targets > "$root/build/asan-build.log" 2>&1 ||
   { grep -E "error|FAILED" "$root/build/asan-build.log" | head -40; exit 1; }
 echo "built ($(elapsed))"
 
@@ -101,7 +109,8 @@ report() {
     echo
   else
     echo "dmls_fuzz_$target FOUND A PROBLEM (exit $result):"
-    grep -vE "^#[0-9]+ +(NEW|REDUCE|pulse|RELOAD)" "$build/fuzz-$target.log" | tail -60
+    grep -vE "^#[0-9]+[[:space:]]+(NEW|REDUCE|pulse|RELOAD)|^[[:space:]]+NEW_FUNC" \
+      "$build/fuzz-$target.log" | tail -60
     status=1
   fi
 }

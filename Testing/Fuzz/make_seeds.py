@@ -2,7 +2,7 @@
 # SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
 # SPDX-License-Identifier: GPL-3.0-or-later
 """Writes the seed corpus of the fuzz targets into corpus/<target>/, and the
-inputs of known bugs into known-bugs/<target>/.
+inputs of bugs found (and fixed) while writing them into regressions/<target>/.
 
 Seeds are small valid files and byte strings that reach deep into each
 target; the fuzzer mutates them. Run from anywhere:
@@ -143,25 +143,25 @@ def cloud_seeds():
         write("filter", name, bytes([rng.randrange(16)]) + data)
 
 
-def known_bug_inputs():
-    """Inputs that fail with DMLS_FUZZ_STRICT until the bug they show is fixed."""
+def regression_inputs():
+    """Inputs of fixed bugs (the fuzzers' finds are copied there as they are)."""
     rng = random.Random(7)
     # Coordinates near the largest double: PrepareCloud's box centre overflows.
     data = bytes([0, 0, 0, 0])
     for _ in range(40):
         data += struct.pack("<ddd", 1.0e308 + rng.random() * 7e307, rng.random() * 1e308, rng.random())
-    write("pipeline", "huge_coordinates", data, "known-bugs")
+    write("pipeline", "huge_coordinates", data, "regressions")
     # Two runs (1 and 2 threads) orient the preliminary surface's triangles differently.
-    write("pipeline", "triangle_orientation", cloud_bytes(rng, 0, 0, 128, "sphere"), "known-bugs")
+    write("pipeline", "triangle_orientation", cloud_bytes(rng, 0, 0, 128, "sphere"), "regressions")
     # Coplanar points and a NaN point: passed through with the NaN point on port 0.
     data = bytes([0, 0, 0, 0, 3, 4])
     for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0), (float("nan"), 0, 0)]:
         data += struct.pack("<ddd", *p)
-    write("filter", "passthrough_nan", data + bytes([0]), "known-bugs")
+    write("filter", "passthrough_nan", data + bytes([0]), "regressions")
 
 
 if __name__ == "__main__":
     ply_seeds()
     xyz_seeds()
     cloud_seeds()
-    known_bug_inputs()
+    regression_inputs()

@@ -12,19 +12,10 @@ add_test(NAME reliability.soak COMMAND TestSoak)
 add_test(NAME reliability.input_kinds COMMAND TestInputKinds)
 set_tests_properties(reliability.soak reliability.input_kinds PROPERTIES LABELS "reliability"
   TIMEOUT 900)
-# KNOWN BUG, expected to pass once fixed, then enable it: the preliminary
-# surface's triangles take their vertex order from CGAL's cells
-# (Filters/Core/dmlsCoconeSurface.cxx, candidate triangles), whose layout follows
-# CGAL's process-wide random state (spatial_sort), so the orientation and order
-# of the triangles on ports 1, 3 and 5 change from run to run; the surface is
-# not consistently oriented either.
-add_test(NAME reliability.soak.surface_order COMMAND TestSoak --strict-surfaces)
-set_tests_properties(reliability.soak.surface_order PROPERTIES LABELS "reliability;known-bug"
-  TIMEOUT 900 DISABLED TRUE)
 # KNOWN BUGS, expected to pass once fixed, then enable it (see KnownBugs() in
-# TestInputKinds.cxx): NaN points of a passed-through input land on port 0, a
-# 100x denser patch gets the rest of the surface removed with the default
-# SparseSampleFactor, noise larger than the feature size gives no warning.
+# TestInputKinds.cxx): a 100x denser patch gets the rest of the surface removed
+# with the default SparseSampleFactor; noise larger than the feature size gives
+# no warning.
 add_test(NAME reliability.input_kinds.known_bugs COMMAND TestInputKinds --known-bugs)
 set_tests_properties(reliability.input_kinds.known_bugs PROPERTIES
   LABELS "reliability;known-bug" TIMEOUT 900 DISABLED TRUE)

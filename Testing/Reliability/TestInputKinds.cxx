@@ -5,7 +5,8 @@
 // structured grids; image data is refused), a 100x denser patch, disjoint
 // objects, a torus (genus 1), tiny and huge scales, point data (colours,
 // intensities, normals, ids) on every port, and noise larger than the feature
-// size. The bounds were measured (see the comments) and given margin.
+// size, NaN/Inf and coordinates beyond 1e300. The bounds were measured (see
+// the comments) and given margin.
 //
 // TestInputKinds --known-bugs checks only what the documentation promises and
 // the code does not do yet (a ctest that is disabled until it is fixed);
@@ -382,6 +383,52 @@ PartResult SmoothDensePatch(const std::function<void(vtkDelaunayMLSSmoothing*)>&
   return result;
 }
 
+// README, "Bad input": NaN/Inf points, and coordinates beyond 1e300 (the local
+// frame would overflow), are left out and listed on the Outliers port, also
+// when the rest is degenerate and passed through.
+void NonFinite()
+{
+  std::printf("-- NaN, Inf and beyond 1e300\n");
+  std::vector<Point> plane;
+  for (int i = 0; i < 10; ++i)
+  {
+    for (int j = 0; j < 10; ++j)
+    {
+      plane.push_back({ 0.1 * i, 0.1 * j, 0.0 });
+    }
+  }
+  plane.push_back({ std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0 });
+  plane.push_back({ 0.0, -std::numeric_limits<double>::infinity(), 0.0 });
+  auto flat = Smooth(MakeCloud(plane));
+  std::printf("coplanar + NaN + Inf: port 0 %lld points, port 2 %lld\n",
+    static_cast<long long>(flat->Kept()->GetNumberOfPoints()),
+    static_cast<long long>(flat->Outliers()->GetNumberOfPoints()));
+  Check(flat->Kept()->GetNumberOfPoints() == 100 && flat->Outliers()->GetNumberOfPoints() == 2 &&
+      AllFinite(flat->Kept()) && AccountsForEveryPoint(*flat, 102),
+    "degenerate input passed through: its NaN/Inf points on the Outliers port, not on port 0");
+
+  std::vector<Point> xyz = BaseCloud(2000, 0, 0.01, 81);
+  xyz.push_back({ 2e300, 0.0, 0.0 });
+  xyz.push_back({ 0.0, 0.0, -1e308 });
+  auto far = Smooth(MakeCloud(xyz));
+  vtkIdTypeArray* removed = Ids(far->Outliers());
+  std::set<vtkIdType> removedIds;
+  for (vtkIdType i = 0; removed && i < removed->GetNumberOfValues(); ++i)
+  {
+    removedIds.insert(removed->GetValue(i));
+  }
+  const double rms = KeptRms(
+    *far,
+    [](const Point& p) { return SphereDistance(p, Origin, 1.0); },
+    [](vtkIdType) { return true; });
+  std::printf("sphere + points at 2e300 and -1e308: kept %lld, RMS %.5f\n",
+    static_cast<long long>(far->Kept()->GetNumberOfPoints()),
+    rms);
+  Check(removedIds.count(2000) && removedIds.count(2001) &&
+      far->Kept()->GetNumberOfPoints() >= 1980 && rms < 0.8 * 0.01,
+    "coordinates beyond 1e300 are outliers; the rest is smoothed as usual");
+}
+
 void DensityVariation()
 {
   std::printf("-- a 100x denser patch\n");
@@ -541,12 +588,17 @@ void Scales()
     Check(exact, "scale 2^" + std::to_string(exponent) + ": exactly the scaled result");
   }
   // Other scales round differently: Delaunay decisions may flip on the last bits.
-  for (double s : { 1e-6, 1e-3, 1e6 })
+  // Measured: the same kept count and RMS within 1.5 % at 1e-6, 1e-3, 1e6, 1e-200
+  // and 1e200 (squared distances of the last two would over- or underflow
+  // without the local frame).
+  for (double s : { 1e-6, 1e-3, 1e6, 1e-200, 1e200 })
   {
     auto r = Smooth(MakeCloud(scaled(s)));
-    const double rms = KeptRms(
-                         *r, [s](const Point& p) { return SphereDistance(p, Origin, s); }, all) /
-      s;
+    // Distances in units of the scale: their squares would over- or underflow.
+    auto truth = [s](const Point& p) {
+      return SphereDistance({ p[0] / s, p[1] / s, p[2] / s }, Origin, 1.0);
+    };
+    const double rms = KeptRms(*r, truth, all);
     const vtkIdType kept = r->Kept()->GetNumberOfPoints();
     const vtkIdType keptRef = reference->Kept()->GetNumberOfPoints();
     std::printf("scale %g: kept %lld (scale 1: %lld), RMS/scale %.6f (scale 1: %.6f)\n",
@@ -774,27 +826,6 @@ void NoiseAboveFeatureSize()
 void KnownBugs()
 {
   std::printf("-- known bugs\n");
-  // README, "Bad input": NaN/Inf points are listed on the Outliers port, and
-  // port 0 holds kept points. When the finite points are degenerate (passed
-  // through), the NaN point is passed to port 0 and port 2 stays empty.
-  {
-    std::vector<Point> plane;
-    for (int i = 0; i < 10; ++i)
-    {
-      for (int j = 0; j < 10; ++j)
-      {
-        plane.push_back({ 0.1 * i, 0.1 * j, 0.0 });
-      }
-    }
-    plane.push_back({ std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0 });
-    auto r = Smooth(MakeCloud(plane));
-    std::printf("coplanar + NaN: port 0 %lld points, port 2 %lld\n",
-      static_cast<long long>(r->Kept()->GetNumberOfPoints()),
-      static_cast<long long>(r->Outliers()->GetNumberOfPoints()));
-    Check(r->Kept()->GetNumberOfPoints() == 100 && r->Outliers()->GetNumberOfPoints() == 1 &&
-        AllFinite(r->Kept()),
-      "degenerate input with a NaN point: the NaN point on the Outliers port, not on port 0");
-  }
   // A 100x denser patch: with the default SparseSampleFactor the sample points
   // of the sparse part are all 'sparse' against the median spacing (set by the
   // patch), are left out of the preliminary surface and are then removed as
@@ -823,6 +854,7 @@ int main(int argc, char** argv)
     { "disjoint", DisjointObjects },
     { "torus", TorusGenusOne },
     { "scales", Scales },
+    { "non-finite", NonFinite },
     { "point-data", PointData },
     { "noise", NoiseAboveFeatureSize },
     { "--known-bugs", KnownBugs } };

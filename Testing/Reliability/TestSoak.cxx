@@ -12,7 +12,6 @@
 
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkIdTypeArray.h"
 #include "vtkObject.h"
 #include "vtkPointData.h"
 
@@ -88,67 +87,14 @@ private:
   std::uint64_t Value = 1469598103934665603ull;
 };
 
-// A surface port as what it means, not how it is stored: each vertex's input
-// id with its coordinates, and the triangles as sorted triples of input ids.
-void AddSurface(Digest& digest, vtkPolyData* surface)
-{
-  auto* ids =
-    vtkIdTypeArray::SafeDownCast(surface->GetPointData()->GetArray("vtkOriginalPointIds"));
-  const vtkIdType count = surface->GetNumberOfPoints();
-  digest.Add(static_cast<std::int64_t>(count));
-  if (count == 0 || !ids)
-  {
-    return;
-  }
-  std::vector<std::pair<vtkIdType, std::array<double, 3>>> vertices;
-  for (vtkIdType i = 0; i < count; ++i)
-  {
-    std::array<double, 3> p;
-    surface->GetPoint(i, p.data());
-    vertices.emplace_back(ids->GetValue(i), p);
-  }
-  std::sort(vertices.begin(),
-    vertices.end(),
-    [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (const auto& v : vertices)
-  {
-    digest.Add(static_cast<std::int64_t>(v.first));
-    digest.Add(v.second.data(), sizeof(v.second));
-  }
-  std::vector<std::array<vtkIdType, 3>> triangles;
-  vtkCellArray* polys = surface->GetPolys();
-  vtkIdType size;
-  const vtkIdType* cell;
-  for (polys->InitTraversal(); polys->GetNextCell(size, cell);)
-  {
-    std::array<vtkIdType, 3> t{ -1, -1, -1 };
-    for (vtkIdType k = 0; k < std::min<vtkIdType>(size, 3); ++k)
-    {
-      t[k] = ids->GetValue(cell[k]);
-    }
-    std::sort(t.begin(), t.end());
-    triangles.push_back(t);
-  }
-  std::sort(triangles.begin(), triangles.end());
-  digest.Add(triangles.data(), triangles.size() * sizeof(triangles[0]));
-}
-
-// Every output port. Point ports (0 kept, 2 outliers, 4 balls) bit for bit:
-// coordinates, every point-data array and the order. Surface ports (1, 3, 5)
-// bit for bit as well, but as a set of vertices and unoriented triangles
-// unless `strict` (then the stored order and orientation count too).
-std::uint64_t OutputDigest(vtkDelaunayMLSSmoothing* filter, bool strict)
+// Every output port bit for bit: point coordinates and their order, every
+// point-data array, and the polygons (order and vertex order of each).
+std::uint64_t OutputDigest(vtkDelaunayMLSSmoothing* filter)
 {
   Digest digest;
   for (int port = 0; port < filter->GetNumberOfOutputPorts(); ++port)
   {
     vtkPolyData* output = filter->GetOutput(port);
-    const bool surface = port == 1 || port == 3 || port == 5;
-    if (surface && !strict)
-    {
-      AddSurface(digest, output);
-      continue;
-    }
     digest.Add(static_cast<std::int64_t>(output->GetNumberOfPoints()));
     digest.Add(output->GetPoints() ? output->GetPoints()->GetData() : nullptr);
     vtkPointData* pd = output->GetPointData();
@@ -246,11 +192,8 @@ long Median(std::vector<long> values)
 }
 } // namespace
 
-int main(int argc, char** argv)
+int main()
 {
-  // --strict-surfaces: the surface ports must also keep their triangle order and
-  // orientation from run to run (they do not yet, see CMakeLists.txt).
-  const bool strict = argc > 1 && std::string(argv[1]) == "--strict-surfaces";
   vtkObject::GlobalWarningDisplayOff(); // degenerate cases warn by design
   std::vector<SoakCase> cases = MakeCases();
 #ifdef DMLS_UNDER_ASAN
@@ -276,7 +219,7 @@ int main(int argc, char** argv)
     {
       longLived->SetInputData(c.Cloud);
       longLived->Update();
-      digest = OutputDigest(longLived, strict);
+      digest = OutputDigest(longLived);
       kept = longLived->GetOutput(0)->GetNumberOfPoints();
     }
     else
@@ -285,7 +228,7 @@ int main(int argc, char** argv)
       filter->SetInputData(c.Cloud);
       filter->SetNumberOfThreads(way == 0 ? 1 : 2);
       filter->Update();
-      digest = OutputDigest(filter, strict);
+      digest = OutputDigest(filter);
       kept = filter->GetOutput(0)->GetNumberOfPoints();
     }
     if (!c.Seen)
