@@ -118,6 +118,95 @@ def methods_in(rows):
     return order
 
 
+def verdict(cases, families):
+    """Plain sentences: how often DelaunayMLS with defaults is beaten, by whom."""
+    peers = [f for f in families if f != "DelaunayMLS"]
+    keys = [k for k in cases if "dmls" in cases[k]]
+    if not keys or not peers:
+        return []
+
+    def beaten(key, rows):
+        ours = cases[key]["dmls"]["ratio"]
+        better = [r for r in rows if r["ratio"] is not None and r["ratio"] < ours]
+        return min(better, key=lambda r: r["ratio"]) if better else None
+
+    tuned, default, keeping, default_keeping = [], [], [], []
+    for key in keys:
+        rows = [r for r in cases[key].values() if r["family"] in peers]
+        tuned.append(beaten(key, rows))
+        defaults = [r for r in rows if r["method"] == DEFAULTS[r["family"]]]
+        default.append(beaten(key, defaults))
+        keeping.append(beaten(key, [r for r in rows if r["true_lost"] < 0.01]))
+        default_keeping.append(beaten(key, [r for r in defaults if r["true_lost"] < 0.01]))
+
+    def count(found):
+        winners = {}
+        for r in found:
+            if r is not None:
+                winners[r["family"]] = winners.get(r["family"], 0) + 1
+        top = sorted(winners.items(), key=lambda kv: -kv[1])
+        return sum(r is not None for r in found), ", ".join("%s %d" % kv for kv in top)
+
+    n = len(keys)
+    lines = ["**Verdict.** DelaunayMLS with its defaults has a higher error ratio than:"]
+    for label, found in (("some peer at its best parameter for the case", tuned),
+                         ("some peer at its default parameter", default),
+                         ("some peer at its best parameter among those losing < 1 % of the "
+                          "true points", keeping),
+                         ("some peer at its default parameter losing < 1 % of the true points",
+                          default_keeping)):
+        beaten_in, who = count(found)
+        lines.append("- %s: in **%d of %d** cases%s." % (label, beaten_in, n,
+                                                         " (best of them: %s)" % who if who else
+                                                         ""))
+    return lines
+
+
+def scaling_bullet(rows):
+    """Time, memory and lost points of DelaunayMLS from the smallest to the largest size."""
+    table = scaling_summary(rows)
+    sizes = sorted({size for size, method in table if method == "dmls"})
+    if not sizes:
+        return []
+    parts = []
+    for size in sizes:
+        ours = table[(size, "dmls")]
+        yard = table.get((size, "delaunay"))
+        s = statistics.median(ours["seconds"])
+        parts.append("%s points: %s s (%s× Delaunay), %s MB, ratio %s, lost %s" % (
+            "{:,}".format(int(ours["points"])), fmt(s, 1),
+            fmt(s / statistics.median(yard["seconds"]), 1) if yard else "–",
+            fmt(max(ours["peak"]), 0), fmt(ours["row"]["ratio"] if ours["row"] else None),
+            pct(ours["row"]["true_lost"] if ours["row"] else None)))
+    largest = sizes[-1]
+    peers = sorted((r["ratio"], r["family"], r["parameter"]) for (size, m), e in table.items()
+                   if size == largest and m not in ("dmls", "delaunay") and e["row"]
+                   for r in [e["row"]])
+    line = "- **Size** (%s, σ = 0.5 %%): DelaunayMLS at " % rows[0]["model"] + "; ".join(parts) + "."
+    if peers:
+        line += " Peers at their fixed parameter at %s points: %s." % (
+            "{:,}".format(int(table[(largest, "dmls")]["points"])),
+            ", ".join("%s %s %s" % (f, p, fmt(r)) for r, f, p in peers))
+    return [line]
+
+
+def scan_bullet(rows):
+    ok = [r for r in rows if r["status"] == "ok" and r["kept"] is not None]
+    ours = [r for r in ok if r["method"] == "dmls"]
+    if not ours:
+        return []
+    r = ours[0]
+    others = [o for o in ok if o["method"] != "dmls"]
+    return ["- **Raw scan** (bun000): DelaunayMLS keeps %s of the points and moves them by a "
+            "median %.2f spacings; the peers keep %s and move by %s spacings (median)." % (
+                pct(r["kept"] / r["points"]), r["move_median"] / r["spacing"],
+                "%s–%s" % (pct(min(o["kept"] / o["points"] for o in others)),
+                           pct(max(o["kept"] / o["points"] for o in others))) if others else "–",
+                "%.2f–%.2f" % (min(o["move_median"] / o["spacing"] for o in others),
+                               max(o["move_median"] / o["spacing"] for o in others))
+                if others else "–")]
+
+
 def headline(cases, families):
     """Bullets: wins and losses against each family's oracle and default."""
     lines = []
@@ -360,10 +449,11 @@ def scan_table(rows):
 def plain(axis):
     """Log axes labelled 0.5, 1, 2 instead of powers of ten."""
     import matplotlib.ticker as ticker
+    axis.yaxis.set_major_locator(ticker.FixedLocator([0.3, 0.4, 0.5, 0.6, 0.8, 1, 1.5, 2, 3, 4,
+                                                      6, 8]))
     for which in (axis.xaxis, axis.yaxis):
         which.set_major_formatter(ticker.FormatStrFormatter("%g"))
-        which.set_minor_formatter(ticker.FormatStrFormatter("%g"))
-    axis.tick_params(which="minor", labelsize=6)
+        which.set_minor_formatter(ticker.NullFormatter())
 
 
 def plots(output, grid, scaling, sweep, cases, families):
@@ -470,6 +560,7 @@ def plots(output, grid, scaling, sweep, cases, families):
             axes[0, column].set_yscale("log")
             axes[1, column].set_xscale("log")
             axes[1, column].set_xlabel("search radius / mean spacing")
+            axes[1, column].set_xticks([1, 1.5, 2, 3, 4, 6, 8, 12])
             for axis in axes[:, column]:
                 axis.grid(True, which="both", alpha=0.3)
             plain(axes[0, column])
@@ -556,12 +647,16 @@ def write(output, quick=False, readme=None):
     if cases:
         text.append("## Headline")
         text.append("")
+        text += verdict(cases, families)
+        text.append("")
         text += headline(cases, families)
         ratios = time_ratio(cases)
         if ratios:
             text.append("- **Time**: DelaunayMLS takes %s× (median, range %s–%s) the time of one "
                         "CGAL Delaunay triangulation of the same input in the grid." % (
                             fmt(median(ratios), 1), fmt(min(ratios), 1), fmt(max(ratios), 1)))
+        text += scaling_bullet(scaling)
+        text += scan_bullet(scan)
         text.append("")
         lost = losses(cases, families)
         text.append("## Where DelaunayMLS loses")

@@ -313,37 +313,39 @@ def scan_part(runner, methods, output):
 
 
 def scan_picture(points, kept, spacing, path):
-    """Front view coloured by displacement, and a thin vertical slice seen from the side."""
+    """Front views (the scanner's), each output coloured by how far its points moved."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy
     panels = [("input", points, None)] + [
         (m, p, numpy.linalg.norm(p - points[s], axis=1)) for m, (p, s) in kept.items()]
-    figure, axes = plt.subplots(2, len(panels), figsize=(2.1 * len(panels), 5.2),
-                                gridspec_kw={"height_ratios": [1.3, 1]})
-    axes = numpy.array(axes).reshape(2, len(panels))
-    x0 = float(numpy.median(points[:, 0]))
-    band = 1.5 * spacing
-    low, high = numpy.percentile(points[numpy.abs(points[:, 0] - x0) < band][:, 1], [40, 70])
-    for column, (name, p, moved) in enumerate(panels):
-        top, bottom = axes[0, column], axes[1, column]
+    columns = 3
+    rows = (len(panels) + columns - 1) // columns
+    figure, axes = plt.subplots(rows, columns, figsize=(3.0 * columns + 0.8, 2.6 * rows),
+                                squeeze=False)
+    limit = 0.5
+    image = None
+    for index, axis in enumerate(axes.flat):
+        axis.set_xticks([])
+        axis.set_yticks([])
+        axis.set_aspect("equal")
+        if index >= len(panels):
+            axis.axis("off")
+            continue
+        name, p, moved = panels[index]
         if moved is None:
-            top.scatter(p[:, 0], p[:, 1], s=0.05, c="0.3", linewidths=0, rasterized=True)
+            axis.scatter(p[:, 0], p[:, 1], s=0.1, c="0.35", linewidths=0, rasterized=True)
+            axis.set_title("input\n%d points" % len(p), fontsize=8)
         else:
-            top.scatter(p[:, 0], p[:, 1], s=0.05, c=numpy.minimum(moved / (4 * spacing), 1.0),
-                        cmap="viridis", vmin=0, vmax=1, linewidths=0, rasterized=True)
-        top.set_title("%s\n%d points" % (name, len(p)), fontsize=7)
-        in_slice = (numpy.abs(p[:, 0] - x0) < band) & (p[:, 1] > low) & (p[:, 1] < high)
-        bottom.scatter(p[in_slice, 2], p[in_slice, 1], s=0.8, c="0.2", linewidths=0)
-        for axis in (top, bottom):
-            axis.set_aspect("equal")
-            axis.set_xticks([])
-            axis.set_yticks([])
-    axes[1, 0].set_ylabel("side view of a slice\n(width 3 spacings)", fontsize=7)
-    axes[0, 0].set_ylabel("front, colour = displacement\n(yellow >= 4 spacings)", fontsize=7)
-    figure.tight_layout()
-    figure.savefig(path, dpi=110, metadata={"Copyright": SPDX[0], "Comment": SPDX[1]})
+            image = axis.scatter(p[:, 0], p[:, 1], s=0.1, c=moved / spacing, cmap="viridis",
+                                 vmin=0, vmax=limit, linewidths=0, rasterized=True)
+            axis.set_title("%s\n%d kept, median move %.2f s" %
+                           (name, len(p), numpy.median(moved) / spacing), fontsize=8)
+    if image is not None:
+        bar = figure.colorbar(image, ax=list(axes.flat), shrink=0.6)
+        bar.set_label("distance moved / mean spacing s (clipped at %g)" % limit, fontsize=8)
+    figure.savefig(path, dpi=80, metadata={"Copyright": SPDX[0], "Comment": SPDX[1]})
     plt.close(figure)
 
 
@@ -427,6 +429,7 @@ def main():
     runner = Runner(benchmark, work, with_pcl, args.timeout)
     parts = set(args.parts.split(","))
     start = time.monotonic()
+    info = machine()  # before the runs: the commit measured
 
     all_methods = [m for _, ms in FAMILIES for m, _ in ms] + ["delaunay"]
     if args.quick:
@@ -495,11 +498,14 @@ def main():
         write_tsv(os.path.join(output, "scan.tsv"), rows)
         print("scan done (%.0f s)" % (time.monotonic() - start), flush=True)
 
-    info = machine()
     info.update({"seconds": time.monotonic() - start, "quick": args.quick, "pcl": with_pcl,
                  "grid_samples": grid["samples"], "scaling_model": scaling["model"],
                  "failures": len(runner.failures)})
-    with open(os.path.join(output, "machine.tsv"), "w") as f:
+    machine_path = os.path.join(output, "machine.tsv")
+    if parts != {"grid", "scaling", "sweep", "scan"} and os.path.exists(machine_path):
+        # A partial run keeps the description of the last full one.
+        machine_path = os.path.join(work, "machine.tsv")
+    with open(machine_path, "w") as f:
         f.write("".join("# %s\n" % line for line in SPDX))
         for key, value in info.items():
             f.write("%s\t%s\n" % (key, value))
