@@ -25,6 +25,7 @@
 #include "vtkUnstructuredGrid.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -112,7 +113,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::uint8_t form = input.Byte();
   int secondThreads = 0;
   const dmls::PipelineParameters parameters = dmlsfuzz::MakeParameters(input, secondThreads);
-  const std::vector<double> xyz = dmlsfuzz::MakeCoordinates(input);
+  std::vector<double> xyz = dmlsfuzz::MakeCoordinates(input);
+  if (form & 1)
+  {
+    // Float points: the values the filter sees. A double beyond the float range
+    // becomes an infinity here (converting it would be undefined behaviour).
+    for (double& c : xyz)
+    {
+      const double largest = std::numeric_limits<float>::max();
+      c = c > largest  ? std::numeric_limits<double>::infinity()
+        : c < -largest ? -std::numeric_limits<double>::infinity()
+                       : static_cast<double>(static_cast<float>(c));
+    }
+  }
   const vtkIdType n = static_cast<vtkIdType>(xyz.size() / 3);
 
   vtkNew<vtkPoints> points;

@@ -4,8 +4,9 @@
 // (sizes, outliers, a torus, an open scan, degenerate and NaN input, float
 // coordinates, duplicates), by fresh filters with 1 or 2 threads and by one
 // long-lived filter whose input changes. Each case must give bitwise the same
-// outputs every time (point counts, coordinates, point data), and the
-// resident memory must not grow after a warm-up.
+// outputs every time on all six ports (point counts and order, coordinates,
+// point data, triangles and their vertex order), and the resident memory must
+// not grow after a warm-up.
 #include "ReliabilityClouds.h"
 
 #include "vtkDelaunayMLSSmoothing.h"
