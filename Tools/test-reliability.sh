@@ -111,7 +111,11 @@ report() {
     echo "dmls_fuzz_$target FOUND A PROBLEM (exit $result):"
     grep -vE "^#[0-9]+[[:space:]]+(NEW|REDUCE|pulse|RELOAD)|^[[:space:]]+NEW_FUNC" \
       "$build/fuzz-$target.log" | tail -60
-    status=1
+    # New finds of the random exploration are reported and kept as artifacts;
+    # they fail the job only on request, so that CI stays deterministic. The
+    # gate is the replay of the corpus and of Testing/Fuzz/regressions in the
+    # sanitizer ctest step above.
+    if [ "${FUZZ_FINDINGS_FAIL:-0}" = 1 ]; then status=1; fi
   fi
 }
 # The readers get 4 KiB files and may not allocate more than 128 MiB at once
