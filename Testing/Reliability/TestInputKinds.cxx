@@ -835,6 +835,41 @@ void KnownBugs()
     Check(defaults.Lost[0] <= 30,
       "density x100, defaults: at most 1 % of the sparse part removed as outliers");
   }
+  // The preliminary and smoothed surfaces are reproducible since the triangles'
+  // vertices are put in a canonical order, but that order ignores orientation:
+  // on a clean sphere half of the triangles face inwards (measured 3637 of 7348
+  // outward in the algorithm layer), which shading and normals filters see.
+  {
+    std::mt19937 random(91);
+    auto r = Smooth(MakeCloud(Sphere(random, 3000, Origin, 1.0, 0.002)));
+    for (int port : { 1, 3 })
+    {
+      vtkPolyData* surface = r->Port(port);
+      vtkIdType outward = 0, triangles = 0;
+      vtkIdType size;
+      const vtkIdType* cell;
+      vtkCellArray* polys = surface->GetPolys();
+      for (polys->InitTraversal(); polys->GetNextCell(size, cell); ++triangles)
+      {
+        const Point a = GetPoint(surface, cell[0]), b = GetPoint(surface, cell[1]),
+                    c = GetPoint(surface, cell[2]);
+        const Point u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+        const Point v{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+        const Point n{
+          u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+        };
+        outward +=
+          n[0] * (a[0] + b[0] + c[0]) + n[1] * (a[1] + b[1] + c[1]) + n[2] * (a[2] + b[2] + c[2]) >
+          0.0;
+      }
+      std::printf("port %d: %lld of %lld triangles face outwards\n",
+        port,
+        static_cast<long long>(outward),
+        static_cast<long long>(triangles));
+      Check(triangles > 0 && outward >= 0.97 * triangles,
+        "port " + std::to_string(port) + ": the surface's triangles are oriented outwards");
+    }
+  }
   // Noise larger than the feature size cannot be resolved: the user should be told.
   {
     auto plate = Smooth(MakeCloud(NoisyPlate()));
