@@ -10,6 +10,7 @@
 #   bash Tools/test-reliability.sh                    what CI runs
 #   FUZZ_SECONDS=600 bash Tools/test-reliability.sh   fuzz longer (seconds per target)
 #   SKIP_SANITIZER_TESTS=1 ...                        fuzz only
+#   FUZZ_FINDINGS_FAIL=1 ...                          a new fuzzing find fails the job
 #
 # What the sanitizer build leaves out, and why: the Python, pvpython and GUI
 # tests (DELAUNAYMLS_WRAP_PYTHON and DELAUNAYMLS_USE_PARAVIEW are off, so they
