@@ -68,6 +68,9 @@ targets=$(ninja -C "$build" -t targets all |
   awk -F': ' '$2 ~ /^(CXX|C)_(EXECUTABLE|SHARED_LIBRARY|STATIC_LIBRARY|MODULE)_LINKER/ {print $1}' |
   grep -v 'dmls_benchmark$' || true)
 [ -n "$targets" ] || targets=all
+# The module's wrapping hierarchy is a custom command, not a linker target,
+# yet its install rule (package.consumer installs the tree) needs the file.
+[ "$targets" = all ] || targets="$targets DelaunayMLS-hierarchy"
 # shellcheck disable=SC2086
 cmake --build "$build" -j 2 --target $targets > "$root/build/asan-build.log" 2>&1 ||
   { grep -E "error|FAILED" "$root/build/asan-build.log" | head -40; exit 1; }
