@@ -187,6 +187,31 @@ std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points
   return distances;
 }
 
+std::vector<dmls::Vec3> GroundTruth::OutwardNormals(const std::vector<dmls::Vec3>& points) const
+{
+  double volume = 0.0; // six times the signed volume
+  for (const auto& t : this->Surface->Triangles)
+  {
+    volume += CGAL::scalar_product(
+      t[0] - CGAL::ORIGIN, CGAL::cross_product(t[1] - CGAL::ORIGIN, t[2] - CGAL::ORIGIN));
+  }
+  const double side = volume < 0.0 ? -1.0 : 1.0;
+  std::vector<dmls::Vec3> normals(points.size(), dmls::Vec3{ 0.0, 0.0, 0.0 });
+  const Tree& tree = *this->Surface->AabbTree;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Kernel::Point_3 q(points[i][0], points[i][1], points[i][2]);
+    const Triangle& t = *tree.closest_point_and_primitive(q).second;
+    const Kernel::Vector_3 n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+    const double length = std::sqrt(n.squared_length());
+    if (length > 0.0)
+    {
+      normals[i] = { side * n.x() / length, side * n.y() / length, side * n.z() / length };
+    }
+  }
+  return normals;
+}
+
 ErrorStats Summarize(std::vector<double> distances)
 {
   ErrorStats stats;

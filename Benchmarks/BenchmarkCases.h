@@ -47,6 +47,11 @@ public:
   NoisyCase Make(const CaseSpec& spec) const;
   /** Unsigned distance to the mesh for each point. */
   std::vector<double> Distances(const std::vector<dmls::Vec3>& points, int threads = 0) const;
+  /**
+   * Unit outward normal of the triangle nearest to each point (outward: the
+   * side that makes the mesh's signed volume positive).
+   */
+  std::vector<dmls::Vec3> OutwardNormals(const std::vector<dmls::Vec3>& points) const;
   /** Area-uniform samples of the true surface (for coverage). */
   std::vector<dmls::Vec3> Sample(std::size_t count, std::uint64_t seed) const;
   double Diagonal() const;

@@ -11,7 +11,8 @@
  *
  * The spread radius of a surface vertex is its distance to its farthest
  * neighbour on the surface; a point not on the surface takes the radius of its
- * nearest surface vertex. Points beyond that radius (KeepRule) are outliers.
+ * nearest surface vertex. Points within no surface vertex's radius are
+ * outliers (KeepRule).
  * Each kept point is projected onto a plane + polynomial fitted, with the
  * Box (0/1) or Gaussian kernel, to its spread: its 1-ring (ONE_RING) or the
  * kept points within its spread radius (BALL, default). NumberOfPasses Jacobi
@@ -61,7 +62,7 @@ public:
   ///@}
 
   ///@{
-  /** 0: keep points near any surface vertex (the paper); 1: near the nearest one (default). */
+  /** 0: keep points near any surface vertex (default, the paper); 1: near the nearest one. */
   vtkSetMacro(KeepRule, int);
   vtkGetMacro(KeepRule, int);
   ///@}
@@ -127,7 +128,7 @@ protected:
   int SpreadMode = 1;
   int SpreadCenter = 0;
   int Kernel = 0;
-  int KeepRule = 1;
+  int KeepRule = 0;
   int PolynomialDegree = 2;
   int NumberOfPasses = 2;
   int MinimumPointsQuadratic = 6;

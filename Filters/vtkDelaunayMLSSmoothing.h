@@ -18,8 +18,8 @@
  *    inner big balls (outliers do not lie on them). Open scans have no inner
  *    balls; the points on outer big balls are then used, with a warning.
  * 3. Every surface vertex gets a spread radius (distance to its farthest
- *    neighbour on the preliminary surface). Points farther than that from their
- *    nearest surface vertex are outliers. Each kept point is projected onto a
+ *    neighbour on the preliminary surface). Points within no surface vertex's
+ *    spread radius are outliers. Each kept point is projected onto a
  *    plane + quadratic fitted to its spread with a 0/1 (Delaunay) kernel.
  *
  * The triangulation of the points is built once.
@@ -238,8 +238,9 @@ public:
 
   ///@{
   /**
-   * Which points are kept: those within the spread radius of their nearest
-   * surface vertex (default) or of any surface vertex (the paper).
+   * Which points are kept: those within the spread radius of any surface
+   * vertex (default, the paper) or of their nearest one (removes a few more
+   * outliers but loses true points where the preliminary surface has gaps).
    */
   vtkSetMacro(KeepRule, int);
   vtkGetMacro(KeepRule, int);
@@ -343,7 +344,7 @@ protected:
   int SpreadMode = BALL;
   int SpreadCenter = AT_POINT;
   int Kernel = BOX;
-  int KeepRule = NEAR_NEAREST_SURFACE_VERTEX;
+  int KeepRule = NEAR_ANY_SURFACE_VERTEX;
   int PolynomialDegree = 2;
   int NumberOfPasses = 2;
   int MinimumPointsQuadratic = 6;

@@ -105,9 +105,9 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <EnumerationDomain name="enum"><Entry value="0" text="Box"/><Entry value="1" text="Gaussian"/></EnumerationDomain>
         <Documentation>MLS kernel on the spread: Box (weight 1, the Delaunay kernel of the paper, default) or Gaussian exp(-d^2/r^2) with r the spread radius.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="KeepRule" command="SetKeepRule" number_of_elements="1" default_values="1" panel_visibility="advanced">
+      <IntVectorProperty name="KeepRule" command="SetKeepRule" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum"><Entry value="0" text="Near Any Surface Vertex"/><Entry value="1" text="Near Nearest Surface Vertex"/></EnumerationDomain>
-        <Documentation>Which points are kept: those within the spread radius of their nearest surface vertex (default; removes more outliers) or of any surface vertex (the paper).</Documentation>
+        <Documentation>Which points are kept: those within the spread radius of any surface vertex (default, the paper) or of their nearest one (removes a few more outliers, but loses true points where the preliminary surface has gaps).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PolynomialDegree" command="SetPolynomialDegree" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="2"/>
@@ -329,9 +329,9 @@ Surface.
         <EnumerationDomain name="enum"><Entry value="0" text="Box"/><Entry value="1" text="Gaussian"/></EnumerationDomain>
         <Documentation>Box (Delaunay kernel, default) or Gaussian.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="KeepRule" command="SetKeepRule" number_of_elements="1" default_values="1" panel_visibility="advanced">
+      <IntVectorProperty name="KeepRule" command="SetKeepRule" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum"><Entry value="0" text="Near Any Surface Vertex"/><Entry value="1" text="Near Nearest Surface Vertex"/></EnumerationDomain>
-        <Documentation>Which points are kept (default: near their nearest surface vertex).</Documentation>
+        <Documentation>Which points are kept (default: near any surface vertex, the paper's rule).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PolynomialDegree" command="SetPolynomialDegree" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="2"/>

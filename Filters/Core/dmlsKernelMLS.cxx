@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <queue>
 
 namespace dmls
 {
@@ -161,6 +162,151 @@ double Median(std::vector<double>& values)
   std::nth_element(values.begin(), values.begin() + mid, values.end());
   return values[mid];
 }
+
+/**
+ * Consistent outward orientation. Signs are propagated along a spanning tree of
+ * the k-nearest-neighbour graph that prefers the most parallel normals (Hoppe
+ * et al. 1992), then each piece of the tree takes the side that most of its
+ * inside directions agree with. Mislabelled balls thus cannot flip a patch on
+ * their own; only the majority of a piece decides its side.
+ */
+void OrientAlongSpanningTree(const std::vector<Vec3>& positions,
+  std::vector<Vec3>& normals,
+  const std::vector<std::uint32_t>& keptIndices,
+  const std::vector<Vec3>& inside,
+  int threads)
+{
+  std::vector<std::uint32_t> nodes;
+  for (std::uint32_t i : keptIndices)
+  {
+    if (Dot(normals[i], normals[i]) > 0.5)
+    {
+      nodes.push_back(i);
+    }
+  }
+  const std::size_t m = nodes.size();
+  if (m < 2)
+  {
+    return;
+  }
+  std::vector<Vec3> nodePositions(m);
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    nodePositions[a] = positions[nodes[a]];
+  }
+  const KdTree tree(nodePositions);
+  constexpr std::size_t neighborCount = 8;
+  const std::size_t k = std::min(neighborCount, m - 1);
+  std::vector<std::uint32_t> nearest(m * k);
+  ParallelFor(m,
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::pair<double, KdTree::Index>> found;
+      for (std::size_t a = begin; a < end; ++a)
+      {
+        tree.KNearest(nodePositions[a], k, found, static_cast<std::int64_t>(a));
+        for (std::size_t t = 0; t < k; ++t)
+        {
+          nearest[a * k + t] = t < found.size() ? found[t].second : static_cast<std::uint32_t>(a);
+        }
+      }
+    },
+    {});
+  // Symmetric adjacency (k-nearest is not), as compressed rows.
+  std::vector<std::size_t> offset(m + 1, 0);
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    for (std::size_t t = 0; t < k; ++t)
+    {
+      ++offset[a + 1];
+      ++offset[nearest[a * k + t] + 1];
+    }
+  }
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    offset[a + 1] += offset[a];
+  }
+  std::vector<std::uint32_t> adjacent(offset[m]);
+  std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    for (std::size_t t = 0; t < k; ++t)
+    {
+      const std::uint32_t b = nearest[a * k + t];
+      adjacent[fill[a]++] = b;
+      adjacent[fill[b]++] = static_cast<std::uint32_t>(a);
+    }
+  }
+
+  // The tree is cut into pieces where it has to cross a bend (sharp edges, thin
+  // parts, unreliable normals): each piece is voted on separately, so a wrong
+  // sign cannot travel far. Measured: lower cuts flip more normals (README).
+  constexpr double cut = 0.95;
+  std::vector<std::int8_t> sign(m, 0);
+  std::vector<std::uint32_t> piece(m, 0);
+  std::uint32_t pieces = 0;
+  // (parallelism, (-to, from)): the most parallel edge first, ties by index.
+  using Edge = std::pair<double, std::pair<std::int64_t, std::uint32_t>>;
+  std::priority_queue<Edge> heap;
+  auto offerEdges = [&](std::uint32_t a)
+  {
+    const Vec3& na = normals[nodes[a]];
+    for (std::size_t e = offset[a]; e < offset[a + 1]; ++e)
+    {
+      const std::uint32_t b = adjacent[e];
+      if (sign[b] == 0)
+      {
+        heap.push({ std::abs(Dot(na, normals[nodes[b]])), { -static_cast<std::int64_t>(b), a } });
+      }
+    }
+  };
+  for (std::uint32_t root = 0; root < m; ++root)
+  {
+    if (sign[root] != 0)
+    {
+      continue;
+    }
+    sign[root] = 1;
+    piece[root] = pieces++;
+    offerEdges(root);
+    while (!heap.empty())
+    {
+      const Edge top = heap.top();
+      heap.pop();
+      const auto to = static_cast<std::uint32_t>(-top.second.first);
+      if (sign[to] != 0)
+      {
+        continue;
+      }
+      const std::uint32_t from = top.second.second;
+      const bool agree = Dot(normals[nodes[from]], normals[nodes[to]]) >= 0.0;
+      sign[to] = static_cast<std::int8_t>(agree ? sign[from] : -sign[from]);
+      piece[to] = top.first >= cut ? piece[from] : pieces++;
+      offerEdges(to);
+    }
+  }
+  std::vector<double> vote(pieces, 0.0);
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    vote[piece[a]] += sign[a] * Dot(normals[nodes[a]], inside[nodes[a]]);
+  }
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    if (vote[piece[a]] > 0.0) // normals must point away from the inside
+    {
+      sign[a] = static_cast<std::int8_t>(-sign[a]);
+    }
+  }
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    if (sign[a] < 0)
+    {
+      normals[nodes[a]] = -1.0 * normals[nodes[a]];
+    }
+  }
+}
+
 } // namespace
 
 void MlsParameters::Validate() const
@@ -420,6 +566,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     }
   }
 
+  std::vector<Vec3> inside(insideDirection.empty() ? 0 : n, Vec3{ 0.0, 0.0, 0.0 });
   for (std::uint32_t i = 0; i < n; ++i)
   {
     if (!result.Kept[i])
@@ -435,43 +582,15 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     {
       result.SpreadRadius[i] = result.SpreadRadius[s];
     }
-    const Vec3* inside = nullptr;
     if (!insideDirection.empty())
     {
-      inside = Norm(insideDirection[i]) > 0.0 ? &insideDirection[i] : &insideDirection[s];
-    }
-    if (inside && Dot(result.Normals[i], *inside) > 0.0)
-    {
-      result.Normals[i] = -1.0 * result.Normals[i];
+      inside[i] = Norm(insideDirection[i]) > 0.0 ? insideDirection[i] : insideDirection[s];
     }
   }
-  // Orientation consensus: each normal takes the side most of its spread agrees
-  // on, which repairs scattered sides left wrong by the inside/outside labels.
   if (!insideDirection.empty())
   {
-    std::vector<Vec3> oriented = result.Normals;
-    for (int round = 0; round < 3; ++round)
-    {
-      std::vector<Vec3> next = oriented;
-      for (std::size_t k = 0; k < keptIndices.size(); ++k)
-      {
-        const std::uint32_t i = keptIndices[k];
-        double vote = 0.0;
-        for (std::uint32_t j : spreads[k])
-        {
-          if (j != i && result.Kept[j])
-          {
-            vote += Dot(oriented[i], oriented[j]);
-          }
-        }
-        if (vote < 0.0)
-        {
-          next[i] = -1.0 * oriented[i];
-        }
-      }
-      oriented.swap(next);
-    }
-    result.Normals = oriented;
+    OrientAlongSpanningTree(
+      result.Positions, result.Normals, keptIndices, inside, parameters.Threads);
   }
   if (progress && !progress(1.0))
   {

@@ -46,7 +46,7 @@ struct MlsParameters
   SpreadMode Spread = SpreadMode::Ball;
   SpreadCenter Center = SpreadCenter::AtPoint;
   KernelShape Kernel = KernelShape::Box;
-  KeepRule Keep = KeepRule::NearNearestSurfaceVertex;
+  KeepRule Keep = KeepRule::NearAnySurfaceVertex;
   int PolynomialDegree = 2; // 0 or 1: plane only, 2: quadratic
   int Passes = 2;
   int MinimumPointsQuadratic = 6;

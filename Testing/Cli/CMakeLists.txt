@@ -85,7 +85,7 @@ delaunaymls_cli_test(help ARGS --help
     --keep-outliers --sample-side --cocone-angle --maximum-edge-factor --spread --spread-center
     --kernel --keep-rule --degree --passes --min-points-quadratic --min-points-plane
     --radius-clamp --residual-threshold --threads --help --version
-    "(default 1.5)" "(default inner)" "(default nearest)" "Exit status")
+    "(default 1.5)" "(default inner)" "(default any)" "Exit status")
 delaunaymls_cli_test(version ARGS --version STDOUT_HAS "delaunaymls ${PROJECT_VERSION} (VTK ")
 delaunaymls_cli_test(no-arguments EXPECT usage ONE_LINE_ERROR STDERR_HAS "no input file")
 delaunaymls_cli_test(no-output ARGS "${_cli_data}/cloud_le.ply" EXPECT usage ONE_LINE_ERROR

@@ -28,6 +28,8 @@ void Check(bool condition, const std::string& what, double value, double limit)
 struct Measure
 {
   double Ratio = 0, UniformSurviving = 0, ClusteredSurviving = 0, TrueLost = 0;
+  /** Share of the fitted normals pointing into the true solid (more than 90 degrees off). */
+  double Inward = 0;
 };
 
 Measure Evaluate(const dmlsbench::GroundTruth& truth,
@@ -71,7 +73,7 @@ Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
   dmls::PipelineParameters parameters;
   parameters.Classifier.Threads = parameters.Cocone.Threads = parameters.Mls.Threads = threads;
   const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), c.Points.size(), parameters);
-  std::vector<dmls::Vec3> output;
+  std::vector<dmls::Vec3> output, normals;
   std::vector<std::uint8_t> kind;
   for (std::size_t i = 0; i < c.Points.size(); ++i)
   {
@@ -79,12 +81,25 @@ Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
     if (u >= 0 && r.Smoothed.Kept[u])
     {
       output.push_back(r.Cloud.ToInputFrame(r.Smoothed.Positions[u]));
+      normals.push_back(r.Smoothed.Normals[u]);
       kind.push_back(c.Kind[i]);
     }
   }
   if (positions)
     *positions = output;
-  return Evaluate(truth, c, output, kind);
+  Measure m = Evaluate(truth, c, output, kind);
+  const std::vector<dmls::Vec3> truthNormals = truth.OutwardNormals(output);
+  std::size_t inward = 0, fitted = 0;
+  for (std::size_t i = 0; i < output.size(); ++i)
+  {
+    if (kind[i] == 0 && dmls::Dot(normals[i], normals[i]) > 0.5)
+    {
+      ++fitted;
+      inward += dmls::Dot(normals[i], truthNormals[i]) < 0.0;
+    }
+  }
+  m.Inward = fitted ? double(inward) / fitted : 1.0;
+  return m;
 }
 
 double KnnRatio(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase& c, int k)
@@ -125,6 +140,8 @@ int main(int argc, char* argv[])
     // Measured at 15K points: 0.49-0.50 on both models; k-NN MLS at its best k (40): 0.43.
     Check(m.Ratio <= 0.55, model + ": noise only, RMS ratio", m.Ratio, 0.55);
     Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
+    // Measured: 3.1 % (triceratops), 1.2 % (bunny00) of the normals point inward.
+    Check(m.Inward <= 0.045, model + ": noise only, normals pointing inward", m.Inward, 0.045);
     double bestKnn = 1e9;
     for (int k : { 10, 20, 40 })
       bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
@@ -137,6 +154,13 @@ int main(int argc, char* argv[])
       model + ": 1 and 2 threads give identical output",
       oneThread == twoThreads,
       1);
+
+    // Orientation where the noisy band is thicker than the spacing (sigma = 1 %).
+    // Measured: 8.2 % and 3.5 % inward (per-point inside directions alone: 19 % and 35 %).
+    spec.NoiseFraction = 0.01;
+    const Measure rough = RunDelaunayMLS(truth, truth.Make(spec), 0);
+    Check(rough.Inward <= 0.12, model + ": sigma 1 %, normals pointing inward", rough.Inward, 0.12);
+    spec.NoiseFraction = 0.005;
 
     spec.UniformOutliers = 0.02;
     const dmlsbench::NoisyCase outliers = truth.Make(spec);

@@ -33,7 +33,7 @@ NON_DEFAULTS = {
     "DelaunayMLSSmoothing": {
         "Rho": 1.7, "KNeighbors": 7, "BigBallRule": 1, "ThetaFF": 12.0, "ThetaIF": 6.0,
         "TraverseSparseCells": 0, "OutlierSpacingFactor": 4.0, "SampleSide": 1, "CoconeAngle": 25.0,
-        "MaximumEdgeFactor": 6.0, "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 0,
+        "MaximumEdgeFactor": 6.0, "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 1,
         "PolynomialDegree": 1, "NumberOfPasses": 3, "MinimumPointsQuadratic": 8, "MinimumPointsPlane": 4,
         "RadiusClamp": 4.0, "ResidualThreshold": 6.0, "DropOutliers": 0, "GenerateBalls": 1,
         "GenerateFinalSurface": 1, "NumberOfThreads": 2, "Labeling": 1, "SparseSampleFactor": 4.0,
@@ -50,7 +50,7 @@ NON_DEFAULTS = {
         "MinimumComponentFraction": 0.0, "ManifoldSurface": 1,
     },
     "DelaunayMLSKernelSmoothing": {
-        "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 0, "PolynomialDegree": 1,
+        "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 1, "PolynomialDegree": 1,
         "NumberOfPasses": 3, "MinimumPointsQuadratic": 7, "MinimumPointsPlane": 4, "RadiusClamp": 3.0,
         "ResidualThreshold": 5.0, "DropOutliers": 0, "NumberOfThreads": 1, "SpreadScale": 0.8,
     },
