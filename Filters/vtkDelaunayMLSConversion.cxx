@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vtkDelaunayMLSConversion.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
@@ -13,7 +14,11 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <string>
 
 namespace vtkDelaunayMLSConversion
 {
@@ -54,6 +59,39 @@ vtkNew<ArrayType> MakeArray(const char* name, vtkIdType tuples, int components =
   array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(tuples);
   return array;
+}
+/**
+ * Input arrays that would be replaced by the filter's own are kept under
+ * "Input" + name instead; the input's active normals lose only their attribute
+ * flag (setting ours as normals would otherwise delete them).
+ */
+void SetAsideInputArrays(vtkPointData* pd, std::initializer_list<const char*> ours)
+{
+  std::vector<vtkSmartPointer<vtkAbstractArray>> moved;
+  if (vtkDataArray* normals = pd->GetNormals())
+  {
+    moved.emplace_back(normals);
+    pd->RemoveArray(normals->GetName());
+  }
+  for (const char* name : ours)
+  {
+    if (vtkAbstractArray* array = pd->GetAbstractArray(name))
+    {
+      moved.emplace_back(array);
+      pd->RemoveArray(name);
+    }
+  }
+  for (const auto& array : moved)
+  {
+    const std::string name = array->GetName() ? array->GetName() : "";
+    const bool clashes = name.empty() ||
+      std::any_of(ours.begin(), ours.end(), [&](const char* o) { return name == o; });
+    if (clashes)
+    {
+      array->SetName(("Input" + name).c_str());
+    }
+    pd->AddArray(array);
+  }
 }
 } // namespace
 
@@ -127,6 +165,8 @@ void BuildClassifiedPoints(vtkPointSet* input,
     }
   }
   BuildPointOutput(input, ids, positions, output);
+  SetAsideInputArrays(
+    output->GetPointData(), { "MeanNeighborDistance", "PointLabel", "InsideDirection" });
   const vtkIdType count = static_cast<vtkIdType>(ids.size());
   auto spacing = MakeArray<vtkDoubleArray>("MeanNeighborDistance", count);
   auto label = MakeArray<vtkUnsignedCharArray>("PointLabel", count);
@@ -246,6 +286,8 @@ void BuildSmoothedOutputs(vtkPointSet* input,
     }
   }
   BuildPointOutput(input, keptIds, keptPositions, smoothed);
+  SetAsideInputArrays(smoothed->GetPointData(),
+    { "SpreadRadius", "SpreadSize", "FitDegree", "OnPreliminarySurface", "Outlier", "Normals" });
   const vtkIdType count = static_cast<vtkIdType>(keptIds.size());
   auto radius = MakeArray<vtkDoubleArray>("SpreadRadius", count);
   auto size = MakeArray<vtkIntArray>("SpreadSize", count);

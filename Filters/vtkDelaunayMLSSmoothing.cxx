@@ -140,11 +140,11 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
     {
       dmls::CoconeParameters finalParameters = parameters.Cocone;
       finalParameters.Manifold = true;
-      const dmls::TriangleSurface surface =
-        dmls::ReconstructCoconeSurface(result.Smoothed.Positions,
-          kept,
-          finalParameters,
-          conversion::Progress(this, finalShare, 0.99));
+      dmls::TriangleSurface surface = dmls::ReconstructCoconeSurface(result.Smoothed.Positions,
+        kept,
+        finalParameters,
+        conversion::Progress(this, finalShare, 0.99));
+      dmls::OrientTriangles(surface.Triangles, result.Smoothed.Positions, result.Smoothed.Normals);
       conversion::Warn(this, surface.Warnings);
       conversion::BuildSurface(
         input, result.Cloud, &result.Smoothed.Positions, surface.Triangles, finalSurface);

@@ -30,9 +30,11 @@
  *   `SpreadRadius`, `SpreadSize`, `FitDegree` (2 quadratic, 1 plane, 0 unchanged),
  *   `OnPreliminarySurface` and outward `Normals` where inside/outside is known.
  *   With DropOutliers off every finite input point is kept and an `Outlier`
- *   array marks the removed ones instead.
+ *   array marks the removed ones instead. An input array named like one of
+ *   these, and the input's active normals, are kept as `Input<Name>`.
  * - 1 "Smoothed Surface": the preliminary surface with its vertices at their
- *   smoothed positions (same connectivity).
+ *   smoothed positions (same connectivity). The surface ports' triangles face
+ *   outward, the way the normals do.
  * - 2 "Outliers": the removed input points at their input positions, with their
  *   point data and `vtkOriginalPointIds`; input points with NaN or infinite
  *   coordinates are reported here too.

@@ -59,6 +59,18 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
     const dmls::PreparedCloud cloud =
       dmls::PrepareCloud(xyz.data(), static_cast<std::size_t>(input->GetNumberOfPoints()));
     std::vector<std::uint32_t> sample;
+    // Outward per point (minus the classifier's inside direction), to orient the triangles.
+    std::vector<dmls::Vec3> outward;
+    vtkDataArray* insideArray = input->GetPointData()->GetArray("InsideDirection");
+    if (insideArray && insideArray->GetNumberOfComponents() == 3)
+    {
+      outward.resize(cloud.Points.size());
+      for (std::size_t u = 0; u < cloud.Points.size(); ++u)
+      {
+        insideArray->GetTuple(cloud.UniqueToInput[u], outward[u].data());
+        outward[u] = dmls::operator*(-1.0, outward[u]);
+      }
+    }
     if (this->SampleSelection == ALL_POINTS)
     {
       for (std::uint32_t i = 0; i < cloud.Points.size(); ++i)
@@ -84,6 +96,14 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
         labels = dmls::ClassifyBigBalls(
           cloud.Points, dmls::ClassifierParameters{}, conversion::Progress(this, 0.0, 0.5));
         conversion::Warn(this, labels.Warnings);
+        if (outward.empty())
+        {
+          outward = labels.InsideDirection;
+          for (dmls::Vec3& direction : outward)
+          {
+            direction = dmls::operator*(-1.0, direction);
+          }
+        }
       }
       dmls::SampleSource source;
       dmls::WarningList warnings;
@@ -91,8 +111,9 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
         labels, static_cast<dmls::SampleSide>(this->SampleSide != 0), source, warnings);
       conversion::Warn(this, warnings);
     }
-    const dmls::TriangleSurface surface = dmls::ReconstructCoconeSurface(
+    dmls::TriangleSurface surface = dmls::ReconstructCoconeSurface(
       cloud.Points, sample, parameters, conversion::Progress(this, 0.5, 0.98));
+    dmls::OrientTriangles(surface.Triangles, cloud.Points, outward);
     conversion::Warn(this, surface.Warnings);
     conversion::BuildSurface(input, cloud, nullptr, surface.Triangles, output);
   }

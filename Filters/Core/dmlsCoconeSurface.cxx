@@ -417,4 +417,23 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   Report(progress, 1.0);
   return surface;
 }
+
+void OrientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
+  const std::vector<Vec3>& points,
+  const std::vector<Vec3>& outward)
+{
+  if (outward.size() != points.size())
+  {
+    return;
+  }
+  for (auto& t : triangles)
+  {
+    const Vec3 direction = outward[t[0]] + outward[t[1]] + outward[t[2]];
+    const Vec3 normal = Cross(points[t[1]] - points[t[0]], points[t[2]] - points[t[0]]);
+    if (Dot(normal, direction) < 0.0)
+    {
+      std::swap(t[1], t[2]);
+    }
+  }
+}
 } // namespace dmls

@@ -65,6 +65,15 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>& sample,
   const CoconeParameters& parameters,
   const ProgressCallback& progress = {});
+
+/**
+ * Give each triangle the vertex order whose normal agrees with the summed
+ * `outward` vectors of its vertices (per point, e.g. oriented normals); a
+ * triangle whose vertices carry no direction keeps its order.
+ */
+void OrientTriangles(std::vector<std::array<std::uint32_t, 3>>& triangles,
+  const std::vector<Vec3>& points,
+  const std::vector<Vec3>& outward);
 } // namespace dmls
 
 #endif

@@ -115,6 +115,8 @@ SmoothingResult SmoothPointCloud(const double* xyz,
     result.Balls.InsideDirection,
     parameters.Mls,
     SubRange(progress, 0.7, 1.0));
+  // The surface faces the way the oriented normals do (edges only fed the kernel).
+  OrientTriangles(result.Surface.Triangles, points, result.Smoothed.Normals);
   result.Times.SmoothingSeconds = SecondsSince(start);
   Append(result.Warnings, result.Smoothed.Warnings);
   result.Processed = !result.Surface.Triangles.empty();

@@ -13,6 +13,7 @@
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
@@ -208,6 +209,41 @@ int main()
       static_cast<long long>(outward),
       static_cast<long long>(out->GetNumberOfPoints()));
     Check(outward >= 0.97 * out->GetNumberOfPoints(), "at least 97 % of the normals point outward");
+  }
+
+  // Input arrays named like the filter's own, and the input's active normals,
+  // are kept (as Input<Name>) with their values; the active normals are ours.
+  {
+    vtkNew<vtkPolyData> withNormals = NoisySphere(4000, sigma, 0, 12);
+    vtkNew<vtkFloatArray> scanNormals, scanRadius;
+    scanNormals->SetName("Normals");
+    scanNormals->SetNumberOfComponents(3);
+    scanRadius->SetName("SpreadRadius");
+    for (vtkIdType i = 0; i < withNormals->GetNumberOfPoints(); ++i)
+    {
+      scanNormals->InsertNextTuple3(0.0, 0.0, static_cast<double>(i));
+      scanRadius->InsertNextValue(static_cast<float>(-i));
+    }
+    withNormals->GetPointData()->SetNormals(scanNormals);
+    withNormals->GetPointData()->AddArray(scanRadius);
+    vtkNew<vtkDelaunayMLSSmoothing> keeping;
+    keeping->SetInputData(withNormals);
+    keeping->Update();
+    vtkPolyData* out = keeping->GetOutput();
+    vtkPointData* pd = out->GetPointData();
+    auto* ids = vtkIdTypeArray::SafeDownCast(pd->GetArray("vtkOriginalPointIds"));
+    vtkDataArray* inputNormals = pd->GetArray("InputNormals");
+    vtkDataArray* inputRadius = pd->GetArray("InputSpreadRadius");
+    bool kept = ids && inputNormals && inputRadius && out->GetNumberOfPoints() > 0;
+    for (vtkIdType o = 0; kept && o < out->GetNumberOfPoints(); ++o)
+    {
+      const double id = static_cast<double>(ids->GetValue(o));
+      kept = inputNormals->GetComponent(o, 2) == id && inputRadius->GetComponent(o, 0) == -id;
+    }
+    Check(kept, "input Normals and SpreadRadius are kept as InputNormals and InputSpreadRadius");
+    Check(pd->GetNormals() && std::string(pd->GetNormals()->GetName()) == "Normals" &&
+        pd->GetNormals() != inputNormals && pd->GetArray("SpreadRadius") != inputRadius,
+      "the active normals and SpreadRadius are the filter's own");
   }
 
   // The preliminary and smoothed surfaces share their connectivity.

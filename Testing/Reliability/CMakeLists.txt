@@ -14,8 +14,8 @@ set_tests_properties(reliability.soak reliability.input_kinds PROPERTIES LABELS 
   TIMEOUT 900)
 # KNOWN BUGS, expected to pass once fixed, then enable it (see KnownBugs() in
 # TestInputKinds.cxx): a 100x denser patch gets the rest of the surface removed
-# with the default SparseSampleFactor; the surface ports' triangles are not
-# consistently oriented; noise larger than the feature size gives no warning.
+# with the default SparseSampleFactor; noise larger than the feature size gives
+# no warning.
 add_test(NAME reliability.input_kinds.known_bugs COMMAND TestInputKinds --known-bugs)
 set_tests_properties(reliability.input_kinds.known_bugs PROPERTIES
   LABELS "reliability;known-bug" TIMEOUT 900 DISABLED TRUE)

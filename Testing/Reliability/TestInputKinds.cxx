@@ -13,7 +13,9 @@
 // TestInputKinds SECTION... runs some parts only (see main).
 #include "ReliabilityClouds.h"
 
+#include "vtkDelaunayBigBallClassifier.h"
 #include "vtkDelaunayMLSSmoothing.h"
+#include "vtkDelaunayPreliminarySurface.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
@@ -821,6 +823,62 @@ void NoiseAboveFeatureSize()
   }
 }
 
+// The preliminary and smoothed surfaces face the way the oriented normals do
+// (before: the canonical vertex order left half of them facing inwards), which
+// shading and normals filters rely on.
+void SurfaceOrientation()
+{
+  std::printf("-- surface orientation\n");
+  auto check = [](vtkPolyData* surface, const std::string& what)
+  {
+    vtkIdType outward = 0, triangles = 0;
+    vtkIdType size;
+    const vtkIdType* cell;
+    vtkCellArray* polys = surface->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(size, cell); ++triangles)
+    {
+      const Point a = GetPoint(surface, cell[0]), b = GetPoint(surface, cell[1]),
+                  c = GetPoint(surface, cell[2]);
+      const Point u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const Point v{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+      const Point n{
+        u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+      };
+      outward +=
+        n[0] * (a[0] + b[0] + c[0]) + n[1] * (a[1] + b[1] + c[1]) + n[2] * (a[2] + b[2] + c[2]) >
+        0.0;
+    }
+    std::printf("%s: %lld of %lld triangles face outwards\n",
+      what.c_str(),
+      static_cast<long long>(outward),
+      static_cast<long long>(triangles));
+    Check(triangles > 0 && outward >= 0.97 * triangles,
+      what + ": the surface's triangles are oriented outwards");
+  };
+  std::mt19937 random(91);
+  vtkSmartPointer<vtkPolyData> sphere = MakeCloud(Sphere(random, 3000, Origin, 1.0, 0.002));
+  auto r = Smooth(sphere);
+  check(r->Port(1), "smoothed surface (port 1)");
+  check(r->Port(3), "preliminary surface (port 3)");
+  vtkNew<vtkDelaunayMLSSmoothing> withFinal;
+  withFinal->SetInputData(sphere);
+  withFinal->SetGenerateFinalSurface(true);
+  withFinal->Update();
+  check(withFinal->GetOutput(5), "final surface (port 5)");
+  // The staged filters: the classifier's inside directions orient the surface.
+  vtkNew<vtkDelaunayBigBallClassifier> classifier;
+  classifier->SetInputData(sphere);
+  vtkNew<vtkDelaunayPreliminarySurface> preliminary;
+  preliminary->SetInputConnection(classifier->GetOutputPort());
+  preliminary->Update();
+  check(preliminary->GetOutput(), "vtkDelaunayPreliminarySurface");
+  // Fed with the points alone, it classifies them itself.
+  vtkNew<vtkDelaunayPreliminarySurface> alone;
+  alone->SetInputData(sphere);
+  alone->Update();
+  check(alone->GetOutput(), "vtkDelaunayPreliminarySurface on bare points");
+}
+
 // What the documentation or the issue promises and the code does not do yet.
 // Run by the disabled ctest reliability.input_kinds.known_bugs; enable it once fixed.
 void KnownBugs()
@@ -834,41 +892,6 @@ void KnownBugs()
     const PartResult defaults = SmoothDensePatch({});
     Check(defaults.Lost[0] <= 30,
       "density x100, defaults: at most 1 % of the sparse part removed as outliers");
-  }
-  // The preliminary and smoothed surfaces are reproducible since the triangles'
-  // vertices are put in a canonical order, but that order ignores orientation:
-  // on a clean sphere half of the triangles face inwards (measured 3637 of 7348
-  // outward in the algorithm layer), which shading and normals filters see.
-  {
-    std::mt19937 random(91);
-    auto r = Smooth(MakeCloud(Sphere(random, 3000, Origin, 1.0, 0.002)));
-    for (int port : { 1, 3 })
-    {
-      vtkPolyData* surface = r->Port(port);
-      vtkIdType outward = 0, triangles = 0;
-      vtkIdType size;
-      const vtkIdType* cell;
-      vtkCellArray* polys = surface->GetPolys();
-      for (polys->InitTraversal(); polys->GetNextCell(size, cell); ++triangles)
-      {
-        const Point a = GetPoint(surface, cell[0]), b = GetPoint(surface, cell[1]),
-                    c = GetPoint(surface, cell[2]);
-        const Point u{ b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-        const Point v{ c[0] - a[0], c[1] - a[1], c[2] - a[2] };
-        const Point n{
-          u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
-        };
-        outward +=
-          n[0] * (a[0] + b[0] + c[0]) + n[1] * (a[1] + b[1] + c[1]) + n[2] * (a[2] + b[2] + c[2]) >
-          0.0;
-      }
-      std::printf("port %d: %lld of %lld triangles face outwards\n",
-        port,
-        static_cast<long long>(outward),
-        static_cast<long long>(triangles));
-      Check(triangles > 0 && outward >= 0.97 * triangles,
-        "port " + std::to_string(port) + ": the surface's triangles are oriented outwards");
-    }
   }
   // Noise larger than the feature size cannot be resolved: the user should be told.
   {
@@ -892,6 +915,7 @@ int main(int argc, char** argv)
     { "non-finite", NonFinite },
     { "point-data", PointData },
     { "noise", NoiseAboveFeatureSize },
+    { "orientation", SurfaceOrientation },
     { "--known-bugs", KnownBugs } };
   std::vector<std::string> chosen(argv + 1, argv + argc);
   if (chosen.empty())
