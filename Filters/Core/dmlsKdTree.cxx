@@ -22,6 +22,17 @@ double BoxDistanceSquared(const Vec3& q, const Vec3& lo, const Vec3& hi)
   }
   return d2;
 }
+
+double BoxFarthestSquared(const Vec3& q, const Vec3& lo, const Vec3& hi)
+{
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double d = std::max(q[a] - lo[a], hi[a] - q[a]);
+    d2 += d * d;
+  }
+  return d2;
+}
 } // namespace
 
 KdTree::KdTree(const std::vector<Vec3>& points)
@@ -33,6 +44,11 @@ KdTree::KdTree(const std::vector<Vec3>& points)
   if (!points.empty())
   {
     this->Build(0, static_cast<std::uint32_t>(points.size()), 0);
+  }
+  this->Ordered.reserve(points.size());
+  for (Index i : this->Order)
+  {
+    this->Ordered.push_back(points[i]);
   }
 }
 
@@ -95,7 +111,6 @@ void KdTree::KNearest(const Vec3& query,
   {
     return;
   }
-  const auto& pts = *this->Points;
   // `result` is kept as a max-heap on (distance, index) while searching.
   auto worse = [](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
   { return a < b; };
@@ -121,7 +136,7 @@ void KdTree::KNearest(const Vec3& query,
         {
           continue;
         }
-        const std::pair<double, Index> candidate(SquaredDistance(query, pts[idx]), idx);
+        const std::pair<double, Index> candidate(SquaredDistance(query, this->Ordered[i]), idx);
         if (result.size() < k)
         {
           result.push_back(candidate);
@@ -166,7 +181,6 @@ void KdTree::WithinRadius(const Vec3& query, double radius, std::vector<Index>& 
   {
     return;
   }
-  const auto& pts = *this->Points;
   const double r2 = radius * radius;
   std::int32_t stack[128];
   int top = 0;
@@ -179,11 +193,17 @@ void KdTree::WithinRadius(const Vec3& query, double radius, std::vector<Index>& 
       continue;
     }
     const Node& node = this->Nodes[id];
+    if (BoxFarthestSquared(query, this->BoxMin[id], this->BoxMax[id]) <= r2)
+    {
+      // The whole box lies in the ball.
+      result.insert(result.end(), this->Order.begin() + node.Begin, this->Order.begin() + node.End);
+      continue;
+    }
     if (node.Left < 0)
     {
       for (std::uint32_t i = node.Begin; i < node.End; ++i)
       {
-        if (SquaredDistance(query, pts[this->Order[i]]) <= r2)
+        if (SquaredDistance(query, this->Ordered[i]) <= r2)
         {
           result.push_back(this->Order[i]);
         }

@@ -55,6 +55,8 @@ private:
 
   const std::vector<Vec3>* Points = nullptr;
   std::vector<Index> Order;
+  /** The points in tree order: leaves are scanned contiguously. */
+  std::vector<Vec3> Ordered;
   std::vector<Node> Nodes;
   std::vector<Vec3> BoxMin, BoxMax;
 };

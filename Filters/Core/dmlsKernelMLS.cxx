@@ -49,34 +49,31 @@ Fit FitAndProject(const Vec3& x,
   {
     return fit;
   }
-  std::vector<double> weights(m, 1.0);
-  if (parameters.Kernel == KernelShape::Gaussian && radius > 0.0)
-  {
-    for (std::size_t j = 0; j < m; ++j)
-    {
-      weights[j] = std::exp(-SquaredDistance(source[neighbors[j]], x) / (radius * radius));
-    }
-  }
+  const bool gaussian = parameters.Kernel == KernelShape::Gaussian && radius > 0.0;
+  auto weight = [&](const Eigen::Vector3d& d)
+  { return gaussian ? std::exp(-d.squaredNorm() / (radius * radius)) : 1.0; };
+  const Eigen::Vector3d px(x[0], x[1], x[2]);
+  // First and second moments in one pass, about x (offsets stay small, so the
+  // moment form of the covariance loses no precision that matters here).
   double totalWeight = 0.0;
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (std::size_t j = 0; j < m; ++j)
+  Eigen::Vector3d first = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (std::uint32_t j : neighbors)
   {
-    const Vec3& y = source[neighbors[j]];
-    centroid += weights[j] * Eigen::Vector3d(y[0], y[1], y[2]);
-    totalWeight += weights[j];
+    const Vec3& y = source[j];
+    const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - px;
+    const double w = weight(d);
+    totalWeight += w;
+    first += w * d;
+    second.noalias() += (w * d) * d.transpose();
   }
   if (!(totalWeight > 0.0))
   {
     return fit;
   }
-  centroid /= totalWeight;
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-  for (std::size_t j = 0; j < m; ++j)
-  {
-    const Vec3& y = source[neighbors[j]];
-    const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - centroid;
-    covariance += weights[j] * d * d.transpose();
-  }
+  const Eigen::Vector3d mean = first / totalWeight;
+  const Eigen::Vector3d centroid = px + mean;
+  const Eigen::Matrix3d covariance = second - totalWeight * mean * mean.transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
   const Eigen::Vector3d values = eigen.eigenvalues();
   if (!(values(2) > 0.0) || values(1) <= 1e-12 * values(2) ||
@@ -87,7 +84,6 @@ Fit FitAndProject(const Vec3& x,
   const Eigen::Vector3d n = eigen.eigenvectors().col(0);
   const Eigen::Vector3d e1 = eigen.eigenvectors().col(2);
   const Eigen::Vector3d e2 = n.cross(e1);
-  const Eigen::Vector3d px(x[0], x[1], x[2]);
   const Eigen::Vector3d q = px - (n.dot(px - centroid)) * n;
   Eigen::Vector3d normal = n;
   Eigen::Vector3d result = q;
@@ -95,50 +91,53 @@ Fit FitAndProject(const Vec3& x,
 
   const bool quadratic = parameters.PolynomialDegree >= 2 &&
     m >= static_cast<std::size_t>(std::max(6, parameters.MinimumPointsQuadratic));
-  if (quadratic)
+  // (u, v) are scaled by the spread's extent so that they lie in about [-1, 1]
+  // and the normal equations stay well conditioned; the fit itself does not
+  // depend on the scale.
+  double scale = radius;
+  if (quadratic && !(scale > 0.0))
   {
-    double scale = 0.0;
-    for (std::size_t j = 0; j < m; ++j)
+    for (std::uint32_t j : neighbors)
     {
-      const Vec3& y = source[neighbors[j]];
+      const Vec3& y = source[j];
       const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - q;
       scale = std::max(scale, (d - d.dot(n) * n).norm());
     }
-    if (scale > 0.0)
+  }
+  if (quadratic && scale > 0.0)
+  {
+    // Normal equations of the scaled 6-column problem, accumulated in fixed
+    // size: a rank test on the 6x6 matrix replaces the QR of the m x 6 one at
+    // a fraction of the cost. Rank-deficient spreads fall back to the plane.
+    Eigen::Matrix<double, 6, 6> normalMatrix = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+    for (std::uint32_t j : neighbors)
     {
-      // Normal equations of the scaled 6-column problem, accumulated in fixed
-      // size: (u, v) lie in [-1, 1], so they stay well conditioned, and a rank
-      // test on the 6x6 matrix replaces the QR of the m x 6 one at a fraction
-      // of the cost. Rank-deficient spreads fall back to the plane.
-      Eigen::Matrix<double, 6, 6> normalMatrix = Eigen::Matrix<double, 6, 6>::Zero();
-      Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
-      for (std::size_t j = 0; j < m; ++j)
+      const Vec3& y = source[j];
+      const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - q;
+      const double w = weight(Eigen::Vector3d(y[0], y[1], y[2]) - px);
+      const double u = d.dot(e1) / scale, v = d.dot(e2) / scale;
+      Eigen::Matrix<double, 6, 1> phi;
+      phi << 1.0, u, v, u * u, u * v, v * v;
+      for (int r = 0; r < 6; ++r)
       {
-        const Vec3& y = source[neighbors[j]];
-        const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - q;
-        const double u = d.dot(e1) / scale, v = d.dot(e2) / scale;
-        Eigen::Matrix<double, 6, 1> phi;
-        phi << 1.0, u, v, u * u, u * v, v * v;
-        for (int r = 0; r < 6; ++r)
+        const double wr = w * phi(r);
+        for (int c = 0; c <= r; ++c)
         {
-          const double wr = weights[j] * phi(r);
-          for (int c = 0; c <= r; ++c)
-          {
-            normalMatrix(r, c) += wr * phi(c);
-          }
+          normalMatrix(r, c) += wr * phi(c);
         }
-        rhs += (weights[j] * d.dot(n)) * phi;
       }
-      const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normalMatrix);
-      if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-12)
+      rhs += (w * d.dot(n)) * phi;
+    }
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normalMatrix);
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-12)
+    {
+      const Eigen::Matrix<double, 6, 1> c = ldlt.solve(rhs);
+      if (c.allFinite())
       {
-        const Eigen::Matrix<double, 6, 1> c = ldlt.solve(rhs);
-        if (c.allFinite())
-        {
-          result = q + c(0) * n;
-          normal = (n - (c(1) / scale) * e1 - (c(2) / scale) * e2).normalized();
-          fit.Degree = 2;
-        }
+        result = q + c(0) * n;
+        normal = (n - (c(1) / scale) * e1 - (c(2) / scale) * e2).normalized();
+        fit.Degree = 2;
       }
     }
   }
@@ -434,13 +433,39 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     SubRange(progress, 0.0, 0.15));
   if (parameters.Keep == KeepRule::NearAnySurfaceVertex)
   {
-    std::vector<KdTree::Index> hits;
-    for (std::uint32_t v : surfaceVertices)
-    {
-      allTree.WithinRadius(points[v], result.SpreadRadius[v], hits);
-      for (KdTree::Index h : hits)
+    // One mark vector per share of the surface vertices, merged by OR: the
+    // same result for any thread count.
+    const std::size_t shares = static_cast<std::size_t>(ResolveThreadCount(parameters.Threads));
+    std::vector<std::vector<std::uint8_t>> marks(shares);
+    ParallelFor(
+      shares,
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
       {
-        result.Kept[h] = 1;
+        std::vector<KdTree::Index> hits;
+        for (std::size_t share = begin; share < end; ++share)
+        {
+          std::vector<std::uint8_t>& mark = marks[share];
+          mark.assign(n, 0);
+          const std::size_t first = surfaceVertices.size() * share / shares;
+          const std::size_t last = surfaceVertices.size() * (share + 1) / shares;
+          for (std::size_t k = first; k < last; ++k)
+          {
+            const std::uint32_t v = surfaceVertices[k];
+            allTree.WithinRadius(points[v], result.SpreadRadius[v], hits);
+            for (KdTree::Index h : hits)
+            {
+              mark[h] = 1;
+            }
+          }
+        }
+      },
+      SubRange(progress, 0.15, 0.2));
+    for (const auto& mark : marks)
+    {
+      for (std::size_t i = 0; i < n; ++i)
+      {
+        result.Kept[i] |= mark[i];
       }
     }
   }
@@ -495,7 +520,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         }
       }
     },
-    SubRange(progress, 0.15, 0.3));
+    SubRange(progress, 0.2, 0.3));
 
   // Jacobi passes: every fit of a pass reads the positions of the previous one.
   std::vector<Vec3> current = points;
