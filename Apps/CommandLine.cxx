@@ -501,6 +501,18 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0, o, v, ">= 0");
             f->SetResidualThreshold(x);
           } },
+        { "--maximum-spread-size",
+          nullptr,
+          "N",
+          "keep only the N points of a ball spread nearest to its centre; 0 (all) or >= 6",
+          "MaximumSpreadSize",
+          [](Filter* f) { return Shown(f->GetMaximumSpreadSize()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const int x = Integer(o, v, 0, 1000000);
+            Require(x == 0 || x >= 6, o, v, "0 or in [6, 1000000]");
+            f->SetMaximumSpreadSize(x);
+          } },
       } },
     { "Other",
       {

@@ -98,6 +98,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "spreadscale", [](auto& q, double x) { q.Mls.SpreadScale = x; } },
       { "clamp", [](auto& q, double x) { q.Mls.RadiusClamp = x; } },
       { "residual", [](auto& q, double x) { q.Mls.ResidualThreshold = x; } },
+      { "spreadcap", [](auto& q, double x) { q.Mls.MaximumSpreadSize = static_cast<int>(x); } },
     };
   const auto it = setters.find(key);
   if (it == setters.end())

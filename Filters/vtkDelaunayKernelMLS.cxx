@@ -65,6 +65,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.MinimumPointsPlane = this->MinimumPointsPlane;
   parameters.RadiusClamp = this->RadiusClamp;
   parameters.ResidualThreshold = this->ResidualThreshold;
+  parameters.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.DropOutliers = this->DropOutliers;
   parameters.SpreadScale = this->SpreadScale;
   parameters.Threads = this->NumberOfThreads;
@@ -202,6 +203,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumPointsPlane: " << this->MinimumPointsPlane << "\n";
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
+  os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";
   os << indent << "SpreadScale: " << this->SpreadScale << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

@@ -100,6 +100,12 @@ public:
   ///@}
 
   ///@{
+  /** Most points of a ball spread, the nearest to its centre (default 96; 0 = all). */
+  vtkSetMacro(MaximumSpreadSize, int);
+  vtkGetMacro(MaximumSpreadSize, int);
+  ///@}
+
+  ///@{
   /** Remove outliers from port 0 (default) or keep them flagged. */
   vtkSetMacro(DropOutliers, bool);
   vtkGetMacro(DropOutliers, bool);
@@ -135,6 +141,7 @@ protected:
   int MinimumPointsPlane = 3;
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
+  int MaximumSpreadSize = 96;
   bool DropOutliers = true;
   double SpreadScale = 1.0;
   int NumberOfThreads = 0;

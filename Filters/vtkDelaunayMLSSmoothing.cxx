@@ -75,6 +75,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Mls.MinimumPointsPlane = this->MinimumPointsPlane;
   parameters.Mls.RadiusClamp = this->RadiusClamp;
   parameters.Mls.ResidualThreshold = this->ResidualThreshold;
+  parameters.Mls.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.Mls.DropOutliers = this->DropOutliers;
   parameters.Mls.Threads = this->NumberOfThreads;
 
@@ -195,6 +196,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumPointsPlane: " << this->MinimumPointsPlane << "\n";
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
+  os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";
   os << indent << "GenerateBalls: " << (this->GenerateBalls ? "On" : "Off") << "\n";
   os << indent << "GenerateFinalSurface: " << (this->GenerateFinalSurface ? "On" : "Off") << "\n";

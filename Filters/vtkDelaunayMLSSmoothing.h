@@ -284,6 +284,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Keep only this many points of a ball spread, the nearest to its centre
+   * (default 96; 0 = all). Dense scans with noise much thicker than the spacing
+   * have spreads of hundreds of points: the nearest ones fit thin parts better
+   * and cost less.
+   */
+  vtkSetMacro(MaximumSpreadSize, int);
+  vtkGetMacro(MaximumSpreadSize, int);
+  ///@}
+
+  ///@{
   /** Remove outliers from port 0 (default on) or keep them flagged. */
   vtkSetMacro(DropOutliers, bool);
   vtkGetMacro(DropOutliers, bool);
@@ -353,6 +364,7 @@ protected:
   int MinimumPointsPlane = 3;
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
+  int MaximumSpreadSize = 96;
   bool DropOutliers = true;
   bool GenerateBalls = false;
   bool GenerateFinalSurface = false;

@@ -133,6 +133,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Also remove kept points that moved more than this many robust deviations of their spread's displacements (0 = off, default).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumSpreadSize" command="SetMaximumSpreadSize" number_of_elements="1" default_values="96" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Keep only this many points of a ball spread, the nearest to its centre (default 96; 0 = all; otherwise at least 6). Dense scans whose noise is much thicker than the spacing have spreads of hundreds of points: the nearest ones fit thin parts better and cost less.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="DropOutliers" command="SetDropOutliers" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Remove outliers from Smoothed Points (default). When off they stay, unmoved, flagged by an Outlier array; the Outliers port lists them either way.</Documentation>
@@ -163,7 +167,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="MaximumSpreadSize"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
         <Property name="DropOutliers"/><Property name="GenerateBalls"/><Property name="GenerateFinalSurface"/>
@@ -357,6 +361,10 @@ Surface.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Residual outlier test in robust deviations (0 = off).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumSpreadSize" command="SetMaximumSpreadSize" number_of_elements="1" default_values="96" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Most points of a ball spread, the nearest to its centre (default 96; 0 = all).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="DropOutliers" command="SetDropOutliers" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Remove outliers from Smoothed Points (default on).</Documentation>

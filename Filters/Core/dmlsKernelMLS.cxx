@@ -335,6 +335,11 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("ResidualThreshold must be a finite number >= 0");
   }
+  if (this->MaximumSpreadSize != 0 &&
+    (this->MaximumSpreadSize < 6 || this->MaximumSpreadSize > 1000000))
+  {
+    throw InvalidParameterError("MaximumSpreadSize must be 0 (all) or lie in [6, 1000000]");
+  }
 }
 
 MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
@@ -513,6 +518,21 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
         const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
         keptTree.WithinRadius(center, parameters.SpreadScale * result.SpreadRadius[s], hits);
+        const auto cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
+        if (cap > 0 && hits.size() > cap)
+        {
+          std::nth_element(hits.begin(),
+            hits.begin() + cap,
+            hits.end(),
+            [&](KdTree::Index a, KdTree::Index b)
+            {
+              const double da = SquaredDistance(keptPoints[a], center);
+              const double db = SquaredDistance(keptPoints[b], center);
+              return da < db || (da == db && a < b);
+            });
+          hits.resize(cap);
+          std::sort(hits.begin(), hits.end());
+        }
         spread.reserve(hits.size());
         for (KdTree::Index h : hits)
         {

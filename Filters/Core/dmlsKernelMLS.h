@@ -63,6 +63,12 @@ struct MlsParameters
    * their fitted surface (0 = off).
    */
   double ResidualThreshold = 0.0;
+  /**
+   * Keep only this many points of a ball spread, the nearest to its centre
+   * (0 = all). Where the noisy band is much thicker than the spacing, spreads
+   * hold hundreds of points; the nearest ones fit thin parts better and cost less.
+   */
+  int MaximumSpreadSize = 96;
   bool DropOutliers = true;
   int Threads = 0;
 

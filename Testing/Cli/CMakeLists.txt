@@ -84,7 +84,7 @@ delaunaymls_cli_test(help ARGS --help
     --big-ball-rule --theta-ff --theta-if --no-traverse-sparse-cells --outlier-spacing-factor
     --keep-outliers --sample-side --cocone-angle --maximum-edge-factor --spread --spread-center
     --kernel --keep-rule --degree --passes --min-points-quadratic --min-points-plane
-    --radius-clamp --residual-threshold --threads --help --version
+    --radius-clamp --residual-threshold --maximum-spread-size --threads --help --version
     "(default 1.5)" "(default inner)" "(default any)" "Exit status")
 delaunaymls_cli_test(version ARGS --version STDOUT_HAS "delaunaymls ${PROJECT_VERSION} (VTK ")
 delaunaymls_cli_test(no-arguments EXPECT usage ONE_LINE_ERROR STDERR_HAS "no input file")
@@ -124,6 +124,7 @@ foreach (_case IN ITEMS
     "min-plane-two|--min-points-plane|2|--min-points-plane: must be >= 3"
     "radius-clamp-half|--radius-clamp|0.5|--radius-clamp: must be 0 or >= 1"
     "residual-negative|--residual-threshold|-0.1|--residual-threshold: must be >= 0"
+    "spread-size-five|--maximum-spread-size|5|--maximum-spread-size: must be 0 or in [6, 1000000]"
     "threads-negative|--threads|-1|--threads: must be in [0, 4096]"
     "big-ball-rule-word|--big-ball-rule|some|--big-ball-rule: expects all or any"
     "sample-side-number|--sample-side|0|--sample-side: expects inner or outer"
@@ -262,7 +263,7 @@ delaunaymls_cli_test(cloud.parameters ARGS "${_cli_data}/cloud_le.ply" -o out.pl
   --outlier-spacing-factor 4 --sample-side inner --cocone-angle 30 --maximum-edge-factor 5
   --spread one-ring --spread-center surface-vertex --kernel gaussian --keep-rule any --degree 1
   --passes 3 --min-points-quadratic 8 --min-points-plane 4 --radius-clamp 3
-  --residual-threshold 4 --threads 2 --balls balls.vtp --labeling confidence
+  --residual-threshold 4 --maximum-spread-size 60 --threads 2 --balls balls.vtp --labeling confidence
   --sparse-sample-factor 4 --edge-spacing-factor 5 --minimum-component-fraction 0.1 --spread-scale 1.2 --manifold-surface
   EXISTS out.ply balls.vtp THEN array balls.vtp Radius BallLabel)
 # Warnings of the filter reach the user as single lines: coplanar points
