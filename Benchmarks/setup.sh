@@ -26,22 +26,7 @@ if [ $with_pcl = 1 ]; then
   packages+=(libpcl-surface1.13 libpcl-filters1.13 libpcl-search1.13 libpcl-kdtree1.13
     libpcl-octree1.13 libpcl-common1.13 libflann-dev liblz4-dev libboost-dev)
 fi
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  export DEBIAN_FRONTEND=noninteractive
-  echo "benchmark set-up: installing ${missing[*]}"
-  apt-get update -q
-  # Never let the benchmark's packages take ParaView (or anything else) away.
-  if apt-get install -s -q --no-install-recommends "${missing[@]}" | grep -q '^Remv'; then
-    echo "benchmark set-up: installing ${missing[*]} would remove packages; stopping" >&2
-    apt-get install -s -q --no-install-recommends "${missing[@]}" | grep '^Remv' >&2
-    exit 1
-  fi
-  apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+bash "$root/Tools/apt-install.sh" "${packages[@]}"
 
 if [ ! -f "$root/build/testdata/meshes/bunny00.off" ]; then
   bash "$root/Tools/setup.sh" --all

@@ -22,15 +22,7 @@ packages=(
   libpng-dev libtheora-dev libtiff-dev libxml2-dev zlib1g-dev libogg-dev libxt-dev libx11-dev
   libcgal-dev libeigen3-dev libtbb-dev libgmp-dev libmpfr-dev libboost-dev xvfb xauth
 )
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -q
-  apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+bash Tools/apt-install.sh "${packages[@]}"
 
 if [ $want_all = 1 ]; then
   downloads="$root/build/downloads"

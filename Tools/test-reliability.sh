@@ -35,15 +35,7 @@ elapsed() { echo "$(($(date +%s) - started)) s"; }
 # fuzzing tool chain: clang, its runtimes (libFuzzer) and llvm-symbolizer.
 bash Tools/setup.sh --all
 packages=(clang libclang-rt-14-dev llvm-14)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -q
-  apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+bash Tools/apt-install.sh "${packages[@]}"
 
 echo "== sanitizer build (clang, ASan + UBSan, libFuzzer targets) in build/asan"
 san="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"

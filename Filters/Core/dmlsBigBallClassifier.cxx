@@ -19,24 +19,6 @@ namespace
 {
 constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
 
-// Sub-ranges of the caller's [0,1] progress bar for the steps of this stage.
-ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
-{
-  if (!progress)
-  {
-    return {};
-  }
-  return [=](double f) { return progress(from + (to - from) * f); };
-}
-
-void Report(const ProgressCallback& progress, double fraction)
-{
-  if (progress && !progress(fraction))
-  {
-    throw AbortedError();
-  }
-}
-
 double Median(std::vector<double> values)
 {
   if (values.empty())

@@ -16,23 +16,6 @@ namespace
 {
 constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
 
-ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
-{
-  if (!progress)
-  {
-    return {};
-  }
-  return [=](double f) { return progress(from + (to - from) * f); };
-}
-
-void Report(const ProgressCallback& progress, double fraction)
-{
-  if (progress && !progress(fraction))
-  {
-    throw AbortedError();
-  }
-}
-
 Vec3 Normalized(const Vec3& v)
 {
   const double length = Norm(v);

@@ -15,15 +15,6 @@ namespace dmls
 {
 namespace
 {
-ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
-{
-  if (!progress)
-  {
-    return {};
-  }
-  return [=](double f) { return progress(from + (to - from) * f); };
-}
-
 struct Fit
 {
   Vec3 Position;

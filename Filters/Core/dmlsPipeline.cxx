@@ -8,15 +8,6 @@ namespace dmls
 {
 namespace
 {
-ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
-{
-  if (!progress)
-  {
-    return {};
-  }
-  return [=](double f) { return progress(from + (to - from) * f); };
-}
-
 double SecondsSince(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

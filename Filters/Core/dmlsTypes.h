@@ -70,6 +70,25 @@ public:
   }
 };
 
+/** The part [from, to] of the caller's progress bar, as a [0,1] callback of its own. */
+inline ProgressCallback SubRange(const ProgressCallback& progress, double from, double to)
+{
+  if (!progress)
+  {
+    return {};
+  }
+  return [=](double f) { return progress(from + (to - from) * f); };
+}
+
+/** Report `fraction` done; throws AbortedError when the caller asks to stop. */
+inline void Report(const ProgressCallback& progress, double fraction)
+{
+  if (progress && !progress(fraction))
+  {
+    throw AbortedError();
+  }
+}
+
 /** Thrown for parameters that would make the method meaningless. */
 class InvalidParameterError : public std::invalid_argument
 {
