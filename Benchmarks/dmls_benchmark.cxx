@@ -37,6 +37,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -119,13 +120,44 @@ std::vector<double> Interleave(const std::vector<dmls::Vec3>& points)
   return xyz;
 }
 
+/** Resident memory of this process in MB (Linux /proc; 0 where unavailable). */
+double ResidentMegabytes()
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.rfind("VmRSS:", 0) == 0)
+    {
+      return std::stod(line.substr(6)) / 1024.0; // the line is "VmRSS: <kB> kB"
+    }
+  }
+  return 0.0;
+}
+
 Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
   const std::vector<std::uint8_t>& kind,
   const dmls::PipelineParameters& parameters)
 {
   const std::vector<double> xyz = Interleave(points);
+  // Peak resident memory per stage, sampled from the progress callback: the
+  // pipeline gives the classification [0, 0.45), the surface [0.45, 0.7) and
+  // the MLS [0.7, 1] of its progress bar.
+  double stagePeak[3] = { 0.0, 0.0, 0.0 };
+  double lastSample = -1.0;
+  const dmls::ProgressCallback sampleMemory = [&](double fraction)
+  {
+    if (fraction - lastSample >= 0.002 || fraction >= 1.0)
+    {
+      lastSample = fraction;
+      const int stage = fraction < 0.45 ? 0 : (fraction < 0.7 ? 1 : 2);
+      stagePeak[stage] = std::max(stagePeak[stage], ResidentMegabytes());
+    }
+    return true;
+  };
   const auto start = Clock::now();
-  const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), points.size(), parameters);
+  const dmls::SmoothingResult r =
+    dmls::SmoothPointCloud(xyz.data(), points.size(), parameters, sampleMemory);
   Output out;
   out.Seconds = SecondsSince(start);
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -159,7 +191,8 @@ Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
        << " outer=" << r.Balls.OuterCount << " small=" << r.Balls.SmallCount
        << " sample=" << r.Sample.size() << " tris=" << r.Surface.Triangles.size()
        << " t=" << r.Times.ClassificationSeconds << "/" << r.Times.SurfaceSeconds << "/"
-       << r.Times.SmoothingSeconds;
+       << r.Times.SmoothingSeconds << " mb=" << std::lround(stagePeak[0]) << "/"
+       << std::lround(stagePeak[1]) << "/" << std::lround(stagePeak[2]);
   out.Note = note.str();
   return out;
 }

@@ -162,6 +162,27 @@ def verdict(cases, families):
     return lines
 
 
+def stage_text(notes):
+    """' (stages a / b / c s, x / y / z MB)' from the runs' notes: median time and the
+    largest sampled peak of classification, surface and MLS; '' when absent."""
+    times, peaks = [], []
+    for note in notes:
+        fields = dict(f.split("=", 1) for f in note.split() if "=" in f)
+        try:
+            times.append([float(x) for x in fields["t"].split("/")])
+            if "mb" in fields:
+                peaks.append([float(x) for x in fields["mb"].split("/")])
+        except (KeyError, ValueError):
+            continue
+    if not times:
+        return ""
+    text = " (stages %s s" % " / ".join(fmt(statistics.median(t[k] for t in times), 1)
+                                       for k in range(3))
+    if peaks:
+        text += ", peaks %s MB" % " / ".join(fmt(max(p[k] for p in peaks), 0) for k in range(3))
+    return text + ")"
+
+
 def scaling_bullet(rows):
     """Time, memory and lost points of DelaunayMLS from the smallest to the largest size."""
     table = scaling_summary(rows)
@@ -173,11 +194,11 @@ def scaling_bullet(rows):
         ours = table[(size, "dmls")]
         yard = table.get((size, "delaunay"))
         s = statistics.median(ours["seconds"])
-        parts.append("%s points: %s s (%s× Delaunay), %s MB, ratio %s, lost %s" % (
+        parts.append("%s points: %s s (%s× Delaunay), %s MB, ratio %s, lost %s%s" % (
             "{:,}".format(int(ours["points"])), fmt(s, 1),
             fmt(s / statistics.median(yard["seconds"]), 1) if yard else "–",
             fmt(max(ours["peak"]), 0), fmt(ours["row"]["ratio"] if ours["row"] else None),
-            pct(ours["row"]["true_lost"] if ours["row"] else None)))
+            pct(ours["row"]["true_lost"] if ours["row"] else None), stage_text(ours["notes"])))
     largest = sizes[-1]
     peers = sorted((r["ratio"], r["family"], r["parameter"]) for (size, m), e in table.items()
                    if size == largest and m not in ("dmls", "delaunay") and e["row"]
@@ -354,6 +375,7 @@ def scaling_summary(rows):
                                  {"seconds": [], "peak": [], "row": None, "points": row["points"]})
         entry["seconds"].append(row["seconds"])
         entry["peak"].append(row["peak_mb"])
+        entry.setdefault("notes", []).append(row.get("note") or "")
         if row["repeat"] == 0:
             entry["row"] = row
     return table

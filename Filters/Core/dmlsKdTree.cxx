@@ -104,7 +104,8 @@ std::int32_t KdTree::Build(std::uint32_t begin, std::uint32_t end, int depth)
 void KdTree::KNearest(const Vec3& query,
   std::size_t k,
   std::vector<std::pair<double, Index>>& result,
-  std::int64_t exclude) const
+  std::int64_t exclude,
+  double maxSquaredDistance) const
 {
   result.clear();
   if (k == 0 || this->Nodes.empty())
@@ -120,8 +121,7 @@ void KdTree::KNearest(const Vec3& query,
   while (top > 0)
   {
     const std::int32_t id = stack[--top];
-    const double bound =
-      result.size() == k ? result.front().first : std::numeric_limits<double>::infinity();
+    const double bound = result.size() == k ? result.front().first : maxSquaredDistance;
     if (BoxDistanceSquared(query, this->BoxMin[id], this->BoxMax[id]) > bound)
     {
       continue;
@@ -137,6 +137,10 @@ void KdTree::KNearest(const Vec3& query,
           continue;
         }
         const std::pair<double, Index> candidate(SquaredDistance(query, this->Ordered[i]), idx);
+        if (candidate.first > maxSquaredDistance)
+        {
+          continue;
+        }
         if (result.size() < k)
         {
           result.push_back(candidate);

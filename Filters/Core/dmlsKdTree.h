@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -30,12 +31,14 @@ public:
 
   /**
    * The k nearest points to `query` as (squared distance, index) pairs sorted
-   * by distance. Index `exclude` (e.g. the query point itself) is skipped.
+   * by distance (ties by index), none farther than sqrt(maxSquaredDistance).
+   * Index `exclude` (e.g. the query point itself) is skipped.
    */
   void KNearest(const Vec3& query,
     std::size_t k,
     std::vector<std::pair<double, Index>>& result,
-    std::int64_t exclude = -1) const;
+    std::int64_t exclude = -1,
+    double maxSquaredDistance = std::numeric_limits<double>::infinity()) const;
 
   /** Index of the nearest point, or -1 for an empty tree. */
   std::int64_t Nearest(const Vec3& query, double* squaredDistance = nullptr) const;

@@ -408,63 +408,46 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     surfacePoints.push_back(points[v]);
   }
   const KdTree surfaceTree(surfacePoints);
-  const KdTree allTree(points);
+  double largestRadius = 0.0;
+  for (std::uint32_t v : surfaceVertices)
+  {
+    largestRadius = std::max(largestRadius, result.SpreadRadius[v]);
+  }
   std::vector<std::uint32_t> nearestSurface(n, 0);
   ParallelFor(
     n,
     parameters.Threads,
     [&](std::size_t begin, std::size_t end)
     {
+      std::vector<KdTree::Index> hits;
       for (std::size_t i = begin; i < end; ++i)
       {
         double d2 = 0.0;
         nearestSurface[i] = surfaceVertices[surfaceTree.Nearest(points[i], &d2)];
-        if (parameters.Keep == KeepRule::NearNearestSurfaceVertex || result.OnSurface[i])
+        const double r = result.SpreadRadius[nearestSurface[i]];
+        if (result.OnSurface[i] || d2 <= r * r)
         {
-          const double r = result.SpreadRadius[nearestSurface[i]];
-          result.Kept[i] = result.OnSurface[i] || d2 <= r * r ? 1 : 0;
+          result.Kept[i] = 1;
         }
-      }
-    },
-    SubRange(progress, 0.0, 0.15));
-  if (parameters.Keep == KeepRule::NearAnySurfaceVertex)
-  {
-    // One mark vector per share of the surface vertices, merged by OR: the
-    // same result for any thread count.
-    const std::size_t shares = static_cast<std::size_t>(ResolveThreadCount(parameters.Threads));
-    std::vector<std::vector<std::uint8_t>> marks(shares);
-    ParallelFor(
-      shares,
-      parameters.Threads,
-      [&](std::size_t begin, std::size_t end)
-      {
-        std::vector<KdTree::Index> hits;
-        for (std::size_t share = begin; share < end; ++share)
+        else if (parameters.Keep == KeepRule::NearAnySurfaceVertex)
         {
-          std::vector<std::uint8_t>& mark = marks[share];
-          mark.assign(n, 0);
-          const std::size_t first = surfaceVertices.size() * share / shares;
-          const std::size_t last = surfaceVertices.size() * (share + 1) / shares;
-          for (std::size_t k = first; k < last; ++k)
+          // Another surface vertex with a larger radius may still reach the
+          // point; every such vertex lies within the largest radius.
+          surfaceTree.WithinRadius(points[i], largestRadius, hits);
+          for (KdTree::Index h : hits)
           {
-            const std::uint32_t v = surfaceVertices[k];
-            allTree.WithinRadius(points[v], result.SpreadRadius[v], hits);
-            for (KdTree::Index h : hits)
+            const std::uint32_t v = surfaceVertices[h];
+            const double rv = result.SpreadRadius[v];
+            if (SquaredDistance(points[v], points[i]) <= rv * rv)
             {
-              mark[h] = 1;
+              result.Kept[i] = 1;
+              break;
             }
           }
         }
-      },
-      SubRange(progress, 0.15, 0.2));
-    for (const auto& mark : marks)
-    {
-      for (std::size_t i = 0; i < n; ++i)
-      {
-        result.Kept[i] |= mark[i];
       }
-    }
-  }
+    },
+    SubRange(progress, 0.0, 0.2));
   std::vector<std::uint32_t> keptIndices;
   for (std::uint32_t i = 0; i < n; ++i)
   {
@@ -489,6 +472,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     [&](std::size_t begin, std::size_t end)
     {
       std::vector<KdTree::Index> hits;
+      std::vector<std::pair<double, KdTree::Index>> nearest;
       for (std::size_t k = begin; k < end; ++k)
       {
         const std::uint32_t i = keptIndices[k];
@@ -508,21 +492,22 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         }
         const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
         const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
-        keptTree.WithinRadius(center, parameters.SpreadScale * result.SpreadRadius[s], hits);
+        const double radius = parameters.SpreadScale * result.SpreadRadius[s];
         const auto cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
-        if (cap > 0 && hits.size() > cap)
+        if (cap > 0)
         {
-          std::nth_element(hits.begin(),
-            hits.begin() + cap,
-            hits.end(),
-            [&](KdTree::Index a, KdTree::Index b)
-            {
-              const double da = SquaredDistance(keptPoints[a], center);
-              const double db = SquaredDistance(keptPoints[b], center);
-              return da < db || (da == db && a < b);
-            });
-          hits.resize(cap);
+          // The cap nearest within the radius, then in index order like the ball.
+          keptTree.KNearest(center, cap, nearest, -1, radius * radius);
+          hits.clear();
+          for (const auto& hit : nearest)
+          {
+            hits.push_back(hit.second);
+          }
           std::sort(hits.begin(), hits.end());
+        }
+        else
+        {
+          keptTree.WithinRadius(center, radius, hits);
         }
         spread.reserve(hits.size());
         for (KdTree::Index h : hits)
