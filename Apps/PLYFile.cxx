@@ -347,29 +347,6 @@ std::uint64_t MinimumInstanceBytes(const PlyElement& element, PlyFormat format)
   return bytes;
 }
 
-void CheckDeclaredSizes(const PlyHeader& header, const FileBytes& file)
-{
-  // The last ASCII value may lack its line break.
-  const std::uint64_t available = file.GetRemaining() + (header.Format == PlyFormat::Ascii ? 1 : 0);
-  std::uint64_t needed = 0;
-  for (const PlyElement& element : header.Elements)
-  {
-    const std::uint64_t instance = MinimumInstanceBytes(element, header.Format);
-    if (instance == 0 || element.Count == 0)
-    {
-      continue;
-    }
-    const std::uint64_t left = available - std::min(needed, available);
-    if (element.Count > left / instance)
-    {
-      throw Error("the header declares " + std::to_string(element.Count) + " " +
-        Quote(element.Name) + " elements, more than the " + std::to_string(file.GetRemaining()) +
-        " bytes after the header can hold: the file is truncated or its header is wrong");
-    }
-    needed += element.Count * instance;
-  }
-}
-
 bool LooksLikeText(FileBytes& file)
 {
   unsigned char bytes[64];
@@ -389,6 +366,62 @@ bool LooksLikeText(FileBytes& file)
     }
   }
   return true;
+}
+
+void CheckDeclaredSizes(const PlyHeader& header, FileBytes& file)
+{
+  // The last ASCII value may lack its line break.
+  const std::uint64_t available = file.GetRemaining() + (header.Format == PlyFormat::Ascii ? 1 : 0);
+  std::uint64_t needed = 0;
+  for (const PlyElement& element : header.Elements)
+  {
+    const std::uint64_t instance = MinimumInstanceBytes(element, header.Format);
+    if (instance == 0 || element.Count == 0)
+    {
+      continue;
+    }
+    const std::uint64_t left = available - std::min(needed, available);
+    if (element.Count > left / instance)
+    {
+      if (header.Format != PlyFormat::Ascii && LooksLikeText(file))
+      {
+        throw Error("the header declares binary data but the data is ASCII text");
+      }
+      throw Error("the header declares " + std::to_string(element.Count) + " " +
+        Quote(element.Name) + " elements, more than the " + std::to_string(file.GetRemaining()) +
+        " bytes after the header can hold: the file is truncated or its header is wrong");
+    }
+    needed += element.Count * instance;
+  }
+}
+
+/**
+ * True when the elements have fixed-size records and the rest of the file holds
+ * exactly their bytes: binary data whose bytes happen to be digits and blanks
+ * must not be taken for text.
+ */
+bool HoldsBinaryPayload(const FileBytes& file, const PlyHeader& header)
+{
+  std::uint64_t expected = 0;
+  for (const PlyElement& element : header.Elements)
+  {
+    std::uint64_t record = 0;
+    for (const PlyProperty& property : element.Properties)
+    {
+      if (property.List)
+      {
+        return false;
+      }
+      record += Info(property.Type).Size;
+    }
+    if (record > 0 &&
+      element.Count > (std::numeric_limits<std::uint64_t>::max() - expected) / record)
+    {
+      return false;
+    }
+    expected += element.Count * record;
+  }
+  return expected == file.GetRemaining();
 }
 
 double DecodeBinary(const unsigned char* bytes, PlyType type, bool swap)
@@ -708,7 +741,7 @@ vtkSmartPointer<vtkPolyData> ReadVertices(FileBytes& file, const PlyHeader& head
       throw Error(std::string("the vertex element has no scalar property '") + axis + "'");
     }
   }
-  if (header.Format != PlyFormat::Ascii && LooksLikeText(file))
+  if (header.Format != PlyFormat::Ascii && !HoldsBinaryPayload(file, header) && LooksLikeText(file))
   {
     throw Error("the header declares binary data but the data is ASCII text");
   }

@@ -158,8 +158,10 @@ write("hostile_ascii_short.ply",
 write("hostile_ascii_long.ply", ply("ascii", 3) + b"0 0 0\n1 0 0 7\n0 1 0\n")
 write("hostile_empty.ply", b"")
 write("hostile_ascii_binary_body.ply", ply("ascii", 50) + pts)
+# Four vertices typed as text under a binary header (a body whose size matched
+# the binary records exactly would be read as binary, as the header says).
 write("hostile_binary_text_body.ply",
-      ply("binary_little_endian", 4) + b"0.125 0.5 0.75\n1.5 2.5 3.5\n4 5 6\n7 8 9\n10 11 12\n")
+      ply("binary_little_endian", 4) + b"0.125 0.5 0.75\n1.5 2.5 3.5\n4 5 6\n7 8 9\n")
 write("hostile_no_end_header.ply", b"ply\nformat ascii 1.0\nelement vertex 1\n" + XYZ_HEADER.encode())
 write("hostile_list_lie.ply",
       ("ply\nformat binary_little_endian 1.0\nelement face 1\n"
