@@ -136,16 +136,8 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
                     << " surface triangles name points absent from input 0 and were ignored");
   }
 
-  std::vector<dmls::Vec3> inside;
-  vtkDataArray* insideArray = input->GetPointData()->GetArray("InsideDirection");
-  if (insideArray && insideArray->GetNumberOfComponents() == 3)
-  {
-    inside.resize(cloud.Points.size());
-    for (std::size_t u = 0; u < cloud.Points.size(); ++u)
-    {
-      insideArray->GetTuple(cloud.UniqueToInput[u], inside[u].data());
-    }
-  }
+  const std::vector<dmls::Vec3> inside =
+    conversion::UniquePointVectors(input, cloud, "InsideDirection");
 
   dmls::MlsResult result;
   try

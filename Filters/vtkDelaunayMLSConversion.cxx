@@ -95,6 +95,23 @@ void SetAsideInputArrays(vtkPointData* pd, std::initializer_list<const char*> ou
 }
 } // namespace
 
+std::vector<dmls::Vec3> UniquePointVectors(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
+  const char* name)
+{
+  std::vector<dmls::Vec3> vectors;
+  vtkDataArray* array = input->GetPointData()->GetArray(name);
+  if (array && array->GetNumberOfComponents() == 3)
+  {
+    vectors.resize(cloud.Points.size());
+    for (std::size_t u = 0; u < cloud.Points.size(); ++u)
+    {
+      array->GetTuple(cloud.UniqueToInput[u], vectors[u].data());
+    }
+  }
+  return vectors;
+}
+
 std::vector<double> Coordinates(vtkPointSet* input)
 {
   const vtkIdType count = input ? input->GetNumberOfPoints() : 0;

@@ -23,6 +23,14 @@ namespace vtkDelaunayMLSConversion
 /** Interleaved double coordinates of every point of `input`. */
 std::vector<double> Coordinates(vtkPointSet* input);
 
+/**
+ * The 3-component point array `name` of `input` for each unique point of
+ * `cloud`; empty when `input` has no such array (e.g. "InsideDirection").
+ */
+std::vector<dmls::Vec3> UniquePointVectors(vtkPointSet* input,
+  const dmls::PreparedCloud& cloud,
+  const char* name);
+
 /** Progress of `algorithm` from `from` to `to`; returns false once Abort was requested. */
 dmls::ProgressCallback Progress(vtkAlgorithm* algorithm, double from, double to);
 

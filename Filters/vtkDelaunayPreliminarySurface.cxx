@@ -60,16 +60,11 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
       dmls::PrepareCloud(xyz.data(), static_cast<std::size_t>(input->GetNumberOfPoints()));
     std::vector<std::uint32_t> sample;
     // Outward per point (minus the classifier's inside direction), to orient the triangles.
-    std::vector<dmls::Vec3> outward;
-    vtkDataArray* insideArray = input->GetPointData()->GetArray("InsideDirection");
-    if (insideArray && insideArray->GetNumberOfComponents() == 3)
+    std::vector<dmls::Vec3> outward =
+      conversion::UniquePointVectors(input, cloud, "InsideDirection");
+    for (dmls::Vec3& direction : outward)
     {
-      outward.resize(cloud.Points.size());
-      for (std::size_t u = 0; u < cloud.Points.size(); ++u)
-      {
-        insideArray->GetTuple(cloud.UniqueToInput[u], outward[u].data());
-        outward[u] = dmls::operator*(-1.0, outward[u]);
-      }
+      direction = dmls::operator*(-1.0, direction);
     }
     if (this->SampleSelection == ALL_POINTS)
     {
