@@ -70,8 +70,18 @@ inline void WriteAll(const std::string& path,
   }
 }
 
-inline std::uint64_t ReadHeader(std::ifstream& in, const std::string& path, const char* magic)
+/** Reads what WriteAll wrote: the points and one `Extra` value per point. */
+template<typename Extra>
+void ReadAll(const std::string& path,
+  const char* magic,
+  std::vector<std::array<double, 3>>& points,
+  std::vector<Extra>& extra)
 {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    throw std::runtime_error("cannot open " + path);
+  }
   char found[8] = {};
   std::uint64_t n = 0;
   in.read(found, 8);
@@ -84,7 +94,15 @@ inline std::uint64_t ReadHeader(std::ifstream& in, const std::string& path, cons
   {
     throw std::runtime_error(path + " claims too many points");
   }
-  return n;
+  points.resize(n);
+  extra.resize(n);
+  in.read(
+    reinterpret_cast<char*>(points.data()), static_cast<std::streamsize>(n * sizeof(points[0])));
+  in.read(reinterpret_cast<char*>(extra.data()), static_cast<std::streamsize>(n * sizeof(Extra)));
+  if (!in)
+  {
+    throw std::runtime_error(path + " is truncated");
+  }
 }
 } // namespace detail
 
@@ -112,44 +130,15 @@ inline void WriteResult(const std::string& path, const Result& result)
 
 inline Cloud ReadCloud(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw std::runtime_error("cannot open " + path);
-  }
-  const std::uint64_t n = detail::ReadHeader(in, path, "DMLSCLD1");
   Cloud cloud;
-  cloud.Points.resize(n);
-  cloud.Kind.resize(n);
-  in.read(reinterpret_cast<char*>(cloud.Points.data()),
-    static_cast<std::streamsize>(n * sizeof(cloud.Points[0])));
-  in.read(reinterpret_cast<char*>(cloud.Kind.data()), static_cast<std::streamsize>(n));
-  if (!in)
-  {
-    throw std::runtime_error(path + " is truncated");
-  }
+  detail::ReadAll(path, "DMLSCLD1", cloud.Points, cloud.Kind);
   return cloud;
 }
 
 inline Result ReadResult(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    throw std::runtime_error("cannot open " + path);
-  }
-  const std::uint64_t n = detail::ReadHeader(in, path, "DMLSRES1");
   Result result;
-  result.Points.resize(n);
-  result.Source.resize(n);
-  in.read(reinterpret_cast<char*>(result.Points.data()),
-    static_cast<std::streamsize>(n * sizeof(result.Points[0])));
-  in.read(reinterpret_cast<char*>(result.Source.data()),
-    static_cast<std::streamsize>(n * sizeof(std::uint32_t)));
-  if (!in)
-  {
-    throw std::runtime_error(path + " is truncated");
-  }
+  detail::ReadAll(path, "DMLSRES1", result.Points, result.Source);
   return result;
 }
 } // namespace files

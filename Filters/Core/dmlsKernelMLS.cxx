@@ -283,14 +283,8 @@ void OrientAlongSpanningTree(const std::vector<Vec3>& positions,
   }
   for (std::size_t a = 0; a < m; ++a)
   {
-    if (vote[piece[a]] > 0.0) // normals must point away from the inside
-    {
-      sign[a] = static_cast<std::int8_t>(-sign[a]);
-    }
-  }
-  for (std::size_t a = 0; a < m; ++a)
-  {
-    if (sign[a] < 0)
+    // Normals must point away from the inside: a piece voting "inward" flips.
+    if ((sign[a] < 0) != (vote[piece[a]] > 0.0))
     {
       normals[nodes[a]] = -1.0 * normals[nodes[a]];
     }
