@@ -513,6 +513,15 @@ const std::vector<Group>& Groups()
             Require(x == 0 || x >= 6, o, v, "0 or in [6, 1000000]");
             f->SetMaximumSpreadSize(x);
           } },
+        { "--remove-floating",
+          nullptr,
+          nullptr,
+          "also remove smoothed points floating a few noise widths off a denser sheet facing the "
+          "same way (clustered outliers, ghost layers; costs about 1 % of the true points)",
+          "RemoveFloatingPoints",
+          nullptr,
+          [](const std::string&, const std::string&, Filter* f, Settings&)
+          { f->RemoveFloatingPointsOn(); } },
       } },
     { "Other",
       {

@@ -66,6 +66,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.RadiusClamp = this->RadiusClamp;
   parameters.ResidualThreshold = this->ResidualThreshold;
   parameters.MaximumSpreadSize = this->MaximumSpreadSize;
+  parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.DropOutliers = this->DropOutliers;
   parameters.SpreadScale = this->SpreadScale;
   parameters.Threads = this->NumberOfThreads;
@@ -196,6 +197,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
+  os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";
   os << indent << "SpreadScale: " << this->SpreadScale << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

@@ -106,6 +106,16 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Also remove smoothed points floating a few noise widths off a denser sheet
+   * facing the same way (default off; needs the classifier's InsideDirection).
+   */
+  vtkSetMacro(RemoveFloatingPoints, bool);
+  vtkGetMacro(RemoveFloatingPoints, bool);
+  vtkBooleanMacro(RemoveFloatingPoints, bool);
+  ///@}
+
+  ///@{
   /** Remove outliers from port 0 (default) or keep them flagged. */
   vtkSetMacro(DropOutliers, bool);
   vtkGetMacro(DropOutliers, bool);
@@ -142,6 +152,7 @@ protected:
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
   int MaximumSpreadSize = 96;
+  bool RemoveFloatingPoints = false;
   bool DropOutliers = true;
   double SpreadScale = 1.0;
   int NumberOfThreads = 0;

@@ -295,6 +295,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Also remove smoothed points that float a few noise widths off a denser
+   * sheet of the surface, facing the same way (default off). Removes most of a
+   * clustered group of outliers pushed off the surface, or a ghost layer; it
+   * also removes about 1 % of the true points where noise and features are of
+   * one size (the README gives the numbers).
+   */
+  vtkSetMacro(RemoveFloatingPoints, bool);
+  vtkGetMacro(RemoveFloatingPoints, bool);
+  vtkBooleanMacro(RemoveFloatingPoints, bool);
+  ///@}
+
+  ///@{
   /** Remove outliers from port 0 (default on) or keep them flagged. */
   vtkSetMacro(DropOutliers, bool);
   vtkGetMacro(DropOutliers, bool);
@@ -365,6 +378,7 @@ protected:
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
   int MaximumSpreadSize = 96;
+  bool RemoveFloatingPoints = false;
   bool DropOutliers = true;
   bool GenerateBalls = false;
   bool GenerateFinalSurface = false;

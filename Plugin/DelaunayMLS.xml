@@ -137,6 +137,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Keep only this many points of a ball spread, the nearest to its centre (default 96; 0 = all; otherwise at least 6). Dense scans whose noise is much thicker than the spacing have spreads of hundreds of points: the nearest ones fit thin parts better and cost less.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="RemoveFloatingPoints" command="SetRemoveFloatingPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also remove smoothed points that float a few noise widths off a denser sheet of the surface facing the same way (default off): most of a clustered group of outliers pushed off the surface, or a ghost layer, goes; so do about 1 % of the true points where noise and features are of one size.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="DropOutliers" command="SetDropOutliers" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Remove outliers from Smoothed Points (default). When off they stay, unmoved, flagged by an Outlier array; the Outliers port lists them either way.</Documentation>
@@ -168,6 +172,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
         <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="MaximumSpreadSize"/>
+        <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
         <Property name="DropOutliers"/><Property name="GenerateBalls"/><Property name="GenerateFinalSurface"/>
@@ -364,6 +369,10 @@ Surface.
       <IntVectorProperty name="MaximumSpreadSize" command="SetMaximumSpreadSize" number_of_elements="1" default_values="96" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Most points of a ball spread, the nearest to its centre (default 96; 0 = all).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RemoveFloatingPoints" command="SetRemoveFloatingPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also remove smoothed points floating a few noise widths off a denser sheet facing the same way (default off; needs the InsideDirection array of the ball classifier).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DropOutliers" command="SetDropOutliers" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>

@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <atomic>
 #include <numeric>
 #include <queue>
 
@@ -20,6 +21,8 @@ struct Fit
   Vec3 Position;
   Vec3 Normal{ 0.0, 0.0, 0.0 };
   std::uint8_t Degree = 0;
+  /** Second derivatives of the fitted height along Normal: xx xy xz yy yz zz. */
+  std::array<double, 6> Hessian{};
 };
 
 /**
@@ -129,6 +132,13 @@ Fit FitAndProject(const Vec3& x,
         result = q + c(0) * n;
         normal = (n - (c(1) / scale) * e1 - (c(2) / scale) * e2).normalized();
         fit.Degree = 2;
+        const Eigen::Matrix3d hessian =
+          (2.0 * c(3) * e1 * e1.transpose() + c(4) * (e1 * e2.transpose() + e2 * e1.transpose()) +
+            2.0 * c(5) * e2 * e2.transpose()) /
+          (scale * scale);
+        fit.Hessian = {
+          hessian(0, 0), hessian(0, 1), hessian(0, 2), hessian(1, 1), hessian(1, 2), hessian(2, 2)
+        };
       }
     }
   }
@@ -289,6 +299,109 @@ void OrientAlongSpanningTree(const std::vector<Vec3>& positions,
       normals[nodes[a]] = -1.0 * normals[nodes[a]];
     }
   }
+}
+
+/**
+ * Points floating off a sheet of the smoothed surface. Each point with a normal
+ * looks along it, within its spread radius sideways: the points of its own
+ * sheet (within the noise, facing the same way) are vouched for; points a few
+ * noise widths off the fitted quadratic that do not face back at it (a sheet
+ * facing back is the other side of a thin part) are voted against when there
+ * are fewer of them than of the sheet. A point voted against more often than
+ * vouched for is dropped: a clustered group pushed off the surface, whose
+ * spreads are too thick to give a plane, a ghost layer, a stray outlier.
+ * `noise[i]` is the robust scale of how far the spread of point i moved.
+ */
+std::vector<std::uint8_t> FindFloatingPoints(const std::vector<Vec3>& positions,
+  const std::vector<Vec3>& normals,
+  const std::vector<std::array<double, 6>>& hessians,
+  const std::vector<double>& noise,
+  const std::vector<double>& reach,
+  const std::vector<std::uint32_t>& nodes,
+  int threads,
+  const ProgressCallback& progress)
+{
+  const std::size_t m = nodes.size();
+  std::vector<Vec3> nodePositions(m);
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    nodePositions[a] = positions[nodes[a]];
+  }
+  const KdTree tree(nodePositions);
+  // Integer counts: the sums do not depend on the order the threads add them.
+  std::vector<std::atomic<std::uint32_t>> vouched(m), against(m);
+  ParallelFor(
+    m,
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<KdTree::Index> hits;
+      std::vector<std::uint32_t> own, above, below;
+      for (std::size_t a = begin; a < end; ++a)
+      {
+        const std::uint32_t i = nodes[a];
+        const Vec3& na = normals[i];
+        const std::array<double, 6>& hh = hessians[i];
+        const double lateral = reach[i];
+        const double gap = 2.5 * noise[i];
+        const double height = std::min(12.0 * noise[i], 4.0 * lateral);
+        if (!(lateral > 0.0) || !(height > gap))
+        {
+          continue;
+        }
+        tree.WithinRadius(nodePositions[a], std::sqrt(lateral * lateral + height * height), hits);
+        own.clear();
+        above.clear();
+        below.clear();
+        for (KdTree::Index h : hits)
+        {
+          const std::uint32_t j = nodes[h];
+          const Vec3 d = positions[j] - positions[i];
+          const Vec3 t = d - Dot(d, na) * na;
+          if (Dot(t, t) > lateral * lateral)
+          {
+            continue;
+          }
+          // Height above the fitted quadratic: the sheet's own bending is no gap.
+          const double bend = 0.5 *
+            (hh[0] * t[0] * t[0] + hh[3] * t[1] * t[1] + hh[5] * t[2] * t[2] +
+              2.0 * (hh[1] * t[0] * t[1] + hh[2] * t[0] * t[2] + hh[4] * t[1] * t[2]));
+          const double along = Dot(d, na) - bend;
+          const double facing = Dot(normals[j], na);
+          const double off = std::abs(along);
+          if (off <= 0.8 * gap && facing > 0.8)
+          {
+            own.push_back(static_cast<std::uint32_t>(h));
+          }
+          else if (off > gap && off <= height && facing > -0.5)
+          {
+            (along > 0.0 ? above : below).push_back(static_cast<std::uint32_t>(h));
+          }
+        }
+        for (std::uint32_t h : own)
+        {
+          vouched[h].fetch_add(1, std::memory_order_relaxed);
+        }
+        for (const std::vector<std::uint32_t>* side : { &above, &below })
+        {
+          if (5 * side->size() < 4 * own.size())
+          {
+            for (std::uint32_t h : *side)
+            {
+              against[h].fetch_add(1, std::memory_order_relaxed);
+            }
+          }
+        }
+      }
+    },
+    progress);
+  std::vector<std::uint8_t> floating(m, 0);
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    const std::uint32_t no = against[a].load();
+    floating[a] = no >= 3 && no > vouched[a].load();
+  }
+  return floating;
 }
 
 } // namespace
@@ -515,6 +628,8 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   // Jacobi passes: every fit of a pass reads the positions of the previous one.
   std::vector<Vec3> current = points;
   std::vector<Vec3> next = points;
+  std::vector<std::array<double, 6>> hessians(
+    parameters.RemoveFloatingPoints ? n : 0, std::array<double, 6>{});
   const double passShare = 0.6 / parameters.Passes;
   for (int pass = 0; pass < parameters.Passes; ++pass)
   {
@@ -533,6 +648,10 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           result.Normals[i] = fit.Normal;
           result.FitDegree[i] = fit.Degree;
           result.SpreadSize[i] = static_cast<std::int32_t>(spreads[k].size());
+          if (!hessians.empty())
+          {
+            hessians[i] = fit.Hessian;
+          }
         }
       },
       SubRange(progress, 0.3 + pass * passShare, 0.3 + (pass + 1) * passShare));
@@ -602,10 +721,69 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       inside[i] = Norm(insideDirection[i]) > 0.0 ? insideDirection[i] : insideDirection[s];
     }
   }
+  const std::vector<Vec3> unorientedNormals =
+    parameters.RemoveFloatingPoints ? result.Normals : std::vector<Vec3>();
   if (!insideDirection.empty())
   {
     OrientAlongSpanningTree(
       result.Positions, result.Normals, keptIndices, inside, parameters.Threads);
+  }
+  if (parameters.RemoveFloatingPoints && insideDirection.empty())
+  {
+    result.Warnings.push_back("RemoveFloatingPoints needs the inside directions of the ball "
+                              "classification to orient the normals: no point was removed by it");
+  }
+  else if (parameters.RemoveFloatingPoints)
+  {
+    std::vector<double> displacement(n, 0.0), noise(n, 0.0);
+    for (std::uint32_t i : keptIndices)
+    {
+      displacement[i] = Distance(points[i], current[i]);
+    }
+    std::vector<std::uint32_t> nodes;
+    std::vector<double> moved;
+    for (std::size_t k = 0; k < keptIndices.size(); ++k)
+    {
+      const std::uint32_t i = keptIndices[k];
+      if (!result.Kept[i] || Dot(result.Normals[i], result.Normals[i]) < 0.5)
+      {
+        continue;
+      }
+      moved.clear();
+      for (std::uint32_t j : spreads[k])
+      {
+        moved.push_back(displacement[j]);
+      }
+      noise[i] = 1.4826 * Median(moved);
+      if (Dot(unorientedNormals[i], result.Normals[i]) < 0.0)
+      {
+        for (double& h : hessians[i])
+        {
+          h = -h; // the height is measured along the flipped normal now
+        }
+      }
+      nodes.push_back(i);
+    }
+    const std::vector<std::uint8_t> floating = FindFloatingPoints(result.Positions,
+      result.Normals,
+      hessians,
+      noise,
+      result.SpreadRadius,
+      nodes,
+      parameters.Threads,
+      SubRange(progress, 0.97, 0.995));
+    for (std::size_t a = 0; a < nodes.size(); ++a)
+    {
+      if (floating[a])
+      {
+        const std::uint32_t i = nodes[a];
+        result.Kept[i] = 0;
+        result.Positions[i] = points[i];
+        result.Normals[i] = { 0.0, 0.0, 0.0 };
+        result.FitDegree[i] = 0;
+        ++result.OutlierCount;
+      }
+    }
   }
   if (progress && !progress(1.0))
   {

@@ -69,6 +69,12 @@ struct MlsParameters
    * hold hundreds of points; the nearest ones fit thin parts better and cost less.
    */
   int MaximumSpreadSize = 96;
+  /**
+   * Drop smoothed points that float a few noise widths off a denser sheet of
+   * the surface (clustered outliers, ghost layers). Measured: fewer outliers
+   * survive but about 1 % of the true points go with them (README).
+   */
+  bool RemoveFloatingPoints = false;
   bool DropOutliers = true;
   int Threads = 0;
 

@@ -65,13 +65,15 @@ Measure Evaluate(const dmlsbench::GroundTruth& truth,
 Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
   const dmlsbench::NoisyCase& c,
   int threads,
-  std::vector<dmls::Vec3>* positions = nullptr)
+  std::vector<dmls::Vec3>* positions = nullptr,
+  bool removeFloating = false)
 {
   std::vector<double> xyz;
   for (const auto& p : c.Points)
     xyz.insert(xyz.end(), p.begin(), p.end());
   dmls::PipelineParameters parameters;
   parameters.Classifier.Threads = parameters.Cocone.Threads = parameters.Mls.Threads = threads;
+  parameters.Mls.RemoveFloatingPoints = removeFloating;
   const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), c.Points.size(), parameters);
   std::vector<dmls::Vec3> output, normals;
   std::vector<std::uint8_t> kind;
@@ -174,6 +176,37 @@ int main(int argc, char* argv[])
       0.4);
     Check(
       o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
+
+    // A clustered group pushed 5-10 sigma off one region is a second sheet the
+    // defaults keep (ratio 0.84 / 0.81, all of it survives); RemoveFloatingPoints
+    // drops most of it. Measured (15K): ratio 0.567 / 0.571, clustered surviving
+    // 15 % / 31 %, true points lost 1.06 % / 0.68 % (triceratops / bunny00).
+    spec.ClusteredOutliers = 0.01;
+    const dmlsbench::NoisyCase clustered = truth.Make(spec);
+    const Measure kept = RunDelaunayMLS(truth, clustered, 0);
+    std::vector<dmls::Vec3> floatingOne, floatingTwo;
+    const Measure f = RunDelaunayMLS(truth, clustered, 1, &floatingOne, true);
+    RunDelaunayMLS(truth, clustered, 2, &floatingTwo, true);
+    std::printf("%s: clustered outliers, defaults: ratio %.3f, clustered surviving %.3f\n",
+      model.c_str(),
+      kept.Ratio,
+      kept.ClusteredSurviving);
+    Check(f.Ratio < 0.9 * kept.Ratio,
+      model + ": clustered, RemoveFloatingPoints ratio < 0.9x defaults",
+      f.Ratio,
+      0.9 * kept.Ratio);
+    Check(f.ClusteredSurviving <= 0.45,
+      model + ": clustered, RemoveFloatingPoints clustered surviving",
+      f.ClusteredSurviving,
+      0.45);
+    Check(f.TrueLost <= 0.02,
+      model + ": clustered, RemoveFloatingPoints true points lost",
+      f.TrueLost,
+      0.02);
+    Check(floatingOne == floatingTwo,
+      model + ": RemoveFloatingPoints, 1 and 2 threads identical",
+      floatingOne == floatingTwo,
+      1);
   }
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;

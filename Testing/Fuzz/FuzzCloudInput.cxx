@@ -202,6 +202,7 @@ dmls::PipelineParameters MakeParameters(ByteReader& input, int& secondThreads)
   mls.ResidualThreshold = (b & 16) ? 3.0 : 0.0;
   mls.MaximumSpreadSize = (b & 16) ? 8 : 96;
   mls.RadiusClamp = (b & 32) ? 2.0 : 0.0;
+  mls.RemoveFloatingPoints = ((a ^ b) & 64) != 0;
   mls.Threads = threads;
   return parameters;
 }
