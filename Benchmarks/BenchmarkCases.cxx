@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -31,6 +32,8 @@ struct TrueSurface
   std::vector<double> CumulativeArea;
   std::unique_ptr<Tree> AabbTree;
   dmls::Vec3 Low, High;
+  /** +1 when the triangles' winding makes the signed volume positive, else -1. */
+  double Side = 1.0;
 };
 
 GroundTruth::GroundTruth(const std::string& offPath)
@@ -62,6 +65,13 @@ GroundTruth::GroundTruth(const std::string& offPath)
   const auto box = CGAL::bbox_3(points.begin(), points.end());
   this->Surface->Low = { box.xmin(), box.ymin(), box.zmin() };
   this->Surface->High = { box.xmax(), box.ymax(), box.zmax() };
+  double volume = 0.0; // six times the signed volume
+  for (const auto& t : this->Surface->Triangles)
+  {
+    volume += CGAL::scalar_product(
+      t[0] - CGAL::ORIGIN, CGAL::cross_product(t[1] - CGAL::ORIGIN, t[2] - CGAL::ORIGIN));
+  }
+  this->Surface->Side = volume < 0.0 ? -1.0 : 1.0;
   this->Surface->AabbTree.reset(
     new Tree(this->Surface->Triangles.begin(), this->Surface->Triangles.end()));
   this->Surface->AabbTree->accelerate_distance_queries();
@@ -98,6 +108,14 @@ void SamplePoint(const TrueSurface& s,
   const auto n = CGAL::cross_product(tri[1] - tri[0], tri[2] - tri[0]);
   const double length = std::sqrt(n.squared_length());
   normal = { n.x() / length, n.y() / length, n.z() / length };
+}
+
+/** Unit outward normal of a triangle (zero for a degenerate one). */
+Kernel::Vector_3 OutwardNormal(const Triangle& t, double side)
+{
+  const Kernel::Vector_3 n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+  const double length = std::sqrt(n.squared_length());
+  return length > 0.0 ? (side / length) * n : Kernel::Vector_3(0.0, 0.0, 0.0);
 }
 } // namespace
 
@@ -169,9 +187,15 @@ NoisyCase GroundTruth::Make(const CaseSpec& spec) const
   return result;
 }
 
-std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points, int threads) const
+std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points,
+  int threads,
+  std::vector<dmls::Vec3>* closest) const
 {
   std::vector<double> distances(points.size(), 0.0);
+  if (closest)
+  {
+    closest->assign(points.size(), dmls::Vec3{ 0.0, 0.0, 0.0 });
+  }
   const Tree& tree = *this->Surface->AabbTree;
   dmls::ParallelFor(points.size(),
     threads,
@@ -180,34 +204,76 @@ std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points
       for (std::size_t i = begin; i < end; ++i)
       {
         const Kernel::Point_3 q(points[i][0], points[i][1], points[i][2]);
-        distances[i] = std::sqrt(tree.squared_distance(q));
+        // What the tree's squared_distance does, keeping the point it finds.
+        const Kernel::Point_3 c = tree.closest_point(q);
+        distances[i] = std::sqrt(CGAL::squared_distance(q, c));
+        if (closest)
+        {
+          (*closest)[i] = { c.x(), c.y(), c.z() };
+        }
       }
     },
     {});
   return distances;
 }
 
+std::vector<double> GroundTruth::Thickness(const std::vector<dmls::Vec3>& surfacePoints,
+  int threads) const
+{
+  std::vector<double> thickness(surfacePoints.size(), std::numeric_limits<double>::infinity());
+  const Tree& tree = *this->Surface->AabbTree;
+  const double side = this->Surface->Side;
+  // The ray starts a hair inside, so that it cannot hit the triangles around its start.
+  const double offset = 1e-7 * this->Diagonal();
+  dmls::ParallelFor(surfacePoints.size(),
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const dmls::Vec3& p = surfacePoints[i];
+        const Kernel::Point_3 q(p[0], p[1], p[2]);
+        const auto own = tree.closest_point_and_primitive(q).second;
+        const Kernel::Vector_3 inward = -OutwardNormal(*own, side);
+        if (inward == CGAL::NULL_VECTOR)
+        {
+          continue;
+        }
+        const Kernel::Point_3 start = q + offset * inward;
+        const auto hit = tree.first_intersection(
+          Kernel::Ray_3(start, inward), [own](const Primitive::Id& id) { return id == own; });
+        if (!hit)
+        {
+          continue;
+        }
+        // A ray in the plane of a triangle meets it in a segment: its nearer end counts.
+        double d2 = std::numeric_limits<double>::infinity();
+        if (const auto* point = boost::get<Kernel::Point_3>(&hit->first))
+        {
+          d2 = CGAL::squared_distance(start, *point);
+        }
+        else if (const auto* segment = boost::get<Kernel::Segment_3>(&hit->first))
+        {
+          d2 = std::min(CGAL::squared_distance(start, segment->source()),
+            CGAL::squared_distance(start, segment->target()));
+        }
+        thickness[i] = offset + std::sqrt(d2);
+      }
+    },
+    {});
+  return thickness;
+}
+
 std::vector<dmls::Vec3> GroundTruth::OutwardNormals(const std::vector<dmls::Vec3>& points) const
 {
-  double volume = 0.0; // six times the signed volume
-  for (const auto& t : this->Surface->Triangles)
-  {
-    volume += CGAL::scalar_product(
-      t[0] - CGAL::ORIGIN, CGAL::cross_product(t[1] - CGAL::ORIGIN, t[2] - CGAL::ORIGIN));
-  }
-  const double side = volume < 0.0 ? -1.0 : 1.0;
   std::vector<dmls::Vec3> normals(points.size(), dmls::Vec3{ 0.0, 0.0, 0.0 });
   const Tree& tree = *this->Surface->AabbTree;
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     const Kernel::Point_3 q(points[i][0], points[i][1], points[i][2]);
-    const Triangle& t = *tree.closest_point_and_primitive(q).second;
-    const Kernel::Vector_3 n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
-    const double length = std::sqrt(n.squared_length());
-    if (length > 0.0)
-    {
-      normals[i] = { side * n.x() / length, side * n.y() / length, side * n.z() / length };
-    }
+    const Kernel::Vector_3 n =
+      OutwardNormal(*tree.closest_point_and_primitive(q).second, this->Surface->Side);
+    normals[i] = { n.x(), n.y(), n.z() };
   }
   return normals;
 }

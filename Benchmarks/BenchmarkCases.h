@@ -45,13 +45,25 @@ public:
   ~GroundTruth();
 
   NoisyCase Make(const CaseSpec& spec) const;
-  /** Unsigned distance to the mesh for each point. */
-  std::vector<double> Distances(const std::vector<dmls::Vec3>& points, int threads = 0) const;
+  /**
+   * Unsigned distance to the mesh for each point; `closest`, when given,
+   * receives the nearest point of the mesh to each.
+   */
+  std::vector<double> Distances(const std::vector<dmls::Vec3>& points,
+    int threads = 0,
+    std::vector<dmls::Vec3>* closest = nullptr) const;
   /**
    * Unit outward normal of the triangle nearest to each point (outward: the
    * side that makes the mesh's signed volume positive).
    */
   std::vector<dmls::Vec3> OutwardNormals(const std::vector<dmls::Vec3>& points) const;
+  /**
+   * Local thickness of the solid at points on its surface: the distance along
+   * the inward normal to where that ray leaves the solid again; infinity where
+   * it never does (a hole in an imperfect mesh).
+   */
+  std::vector<double> Thickness(const std::vector<dmls::Vec3>& surfacePoints,
+    int threads = 0) const;
   /** Area-uniform samples of the true surface (for coverage). */
   std::vector<dmls::Vec3> Sample(std::size_t count, std::uint64_t seed) const;
   double Diagonal() const;
