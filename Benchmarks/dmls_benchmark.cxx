@@ -13,7 +13,7 @@
  *   dmls_benchmark make --mesh M [case options] --out case.cloud
  *   dmls_benchmark info --cloud case.cloud
  *   dmls_benchmark run --method NAME --cloud case.cloud --out NAME.result [--set key=value]...
- *   dmls_benchmark measure [--mesh M --seed S] --cloud case.cloud A.result B.result ...
+ *   dmls_benchmark measure [--mesh M --seed S [--noise F]] --cloud case.cloud A.result ...
  */
 #include "BenchmarkCases.h"
 #include "BenchmarkFiles.h"
@@ -399,17 +399,28 @@ double CgalSpacing(const std::vector<dmls::Vec3>& input)
   return CGAL::compute_average_spacing<CGAL::Parallel_if_available_tag>(points, 6);
 }
 
+constexpr double Nan = std::numeric_limits<double>::quiet_NaN();
+
 /** Everything the accuracy columns need that depends on the case, not on the method. */
 class Yardstick
 {
 public:
+  /** A reference sample is thin below this many mean spacings of the noisy inliers. */
+  static constexpr double ThinSpacings = 4.0;
+  /** Outliers nearer the true surface than this many sigma pass for inliers. */
+  static constexpr double NoiseBandSigmas = 3.0;
+
+  /** `sigma` is the case's noise (NaN when unknown: no noise-band columns). */
   Yardstick(const dmlsbench::GroundTruth& truth,
     const std::vector<dmls::Vec3>& points,
     const std::vector<std::uint8_t>& kind,
-    std::uint64_t seed)
+    std::uint64_t seed,
+    double sigma)
     : Truth(truth)
     , Kind(kind)
   {
+    std::vector<dmls::Vec3> closest;
+    const std::vector<double> distances = truth.Distances(points, 0, &closest);
     std::vector<dmls::Vec3> inliers;
     for (std::size_t i = 0; i < points.size(); ++i)
     {
@@ -419,28 +430,72 @@ public:
       this->ClusteredCount += kind[i] == 2;
     }
     this->InlierCount = inliers.size();
-    this->NoisyRms = dmlsbench::Summarize(truth.Distances(inliers)).Rms;
     this->Reference = truth.Sample(inliers.size(), seed + 7);
     this->Spacing = MeanSpacing(this->Reference);
+
+    // Thin parts: where the solid is thinner than a ball of a few spacings of
+    // the data, so that a smoothing neighbourhood takes in the other side too.
+    this->ReferenceTree.reset(new dmls::KdTree(this->Reference));
+    this->ThinThreshold = ThinSpacings * (inliers.size() > 6 ? CgalSpacing(inliers) : 0.0);
+    const std::vector<double> thickness = truth.Thickness(this->Reference);
+    this->ReferenceThin.resize(this->Reference.size());
+    for (std::size_t i = 0; i < thickness.size(); ++i)
+    {
+      this->ReferenceThin[i] = thickness[i] < this->ThinThreshold;
+    }
+    this->ThinShare = this->Reference.empty()
+      ? Nan
+      : double(std::count(this->ReferenceThin.begin(), this->ReferenceThin.end(), 1)) /
+        this->Reference.size();
+
+    std::vector<double> inlierDistances, thinInlierDistances;
+    const std::vector<std::uint8_t> thin = this->InThinPart(closest);
+    std::size_t uniformInBand = 0;
+    this->FarFromSurface.assign(points.size(), 0);
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      this->FarFromSurface[i] = distances[i] > NoiseBandSigmas * sigma;
+      if (kind[i] == 0)
+      {
+        inlierDistances.push_back(distances[i]);
+        if (thin[i])
+          thinInlierDistances.push_back(distances[i]);
+      }
+      else if (kind[i] == 1)
+      {
+        uniformInBand += distances[i] <= NoiseBandSigmas * sigma;
+        this->UniformFarCount += this->FarFromSurface[i];
+      }
+    }
+    this->NoisyRms = dmlsbench::Summarize(inlierDistances).Rms;
+    this->NoisyThinP99 = Percentile99(thinInlierDistances);
+    this->UniformInBand =
+      this->UniformCount && !std::isnan(sigma) ? double(uniformInBand) / this->UniformCount : Nan;
   }
 
   struct Row
   {
     dmlsbench::ErrorStats Error;
     double Ratio = 0, UniformSurviving = 0, ClusteredSurviving = 0, TrueLost = 0, Uncovered = 0;
+    /** NaN where undefined: no thin part, no output point in one, no such outliers. */
+    double ThinShare = Nan, ThinP99 = Nan, ThinRatio = Nan, UniformInBand = Nan,
+           UniformLeftFar = Nan;
   };
 
   Row Measure(const Output& out) const
   {
     Row row;
-    std::size_t uniformLeft = 0, clusteredLeft = 0, inliersKept = 0;
+    std::size_t uniformLeft = 0, uniformLeftFar = 0, clusteredLeft = 0, inliersKept = 0;
     for (std::uint32_t s : out.Source)
     {
       uniformLeft += this->Kind[s] == 1;
+      uniformLeftFar += this->Kind[s] == 1 && this->FarFromSurface[s];
       clusteredLeft += this->Kind[s] == 2;
       inliersKept += this->Kind[s] == 0;
     }
-    row.Error = dmlsbench::Summarize(this->Truth.Distances(out.Points));
+    std::vector<dmls::Vec3> closest;
+    const std::vector<double> distances = this->Truth.Distances(out.Points, 0, &closest);
+    row.Error = dmlsbench::Summarize(distances);
     // Coverage: true-surface samples farther than 2x the spacing from every output point.
     std::size_t uncovered = this->Reference.size();
     if (!out.Points.empty())
@@ -461,23 +516,66 @@ public:
         {});
       uncovered = std::count(far.begin(), far.end(), std::uint8_t(1));
     }
+    const std::vector<std::uint8_t> thin = this->InThinPart(closest);
+    std::vector<double> thinDistances;
+    for (std::size_t i = 0; i < distances.size(); ++i)
+    {
+      if (thin[i])
+        thinDistances.push_back(distances[i]);
+    }
     row.Ratio = out.Points.empty() ? 0.0 : row.Error.Rms / this->NoisyRms;
     row.UniformSurviving = this->UniformCount ? double(uniformLeft) / this->UniformCount : 0.0;
     row.ClusteredSurviving =
       this->ClusteredCount ? double(clusteredLeft) / this->ClusteredCount : 0.0;
     row.TrueLost = 1.0 - double(inliersKept) / this->InlierCount;
     row.Uncovered = double(uncovered) / this->Reference.size();
+    row.ThinShare = this->ThinShare;
+    row.ThinP99 = Percentile99(thinDistances);
+    row.ThinRatio = this->NoisyThinP99 > 0.0 ? row.ThinP99 / this->NoisyThinP99 : Nan;
+    row.UniformInBand = this->UniformInBand;
+    row.UniformLeftFar = this->UniformFarCount && !std::isnan(this->UniformInBand)
+      ? double(uniformLeftFar) / this->UniformFarCount
+      : Nan;
     return row;
   }
 
   double NoisyRms = 0.0;
 
 private:
+  static double Percentile99(const std::vector<double>& values)
+  {
+    return values.empty() ? Nan : dmlsbench::Summarize(values).P99;
+  }
+
+  /**
+   * Whether each point of the true surface lies in a thin part: whether the
+   * reference sample nearest to it is thin (the samples are as dense as the input).
+   */
+  std::vector<std::uint8_t> InThinPart(const std::vector<dmls::Vec3>& surfacePoints) const
+  {
+    std::vector<std::uint8_t> thin(surfacePoints.size(), 0);
+    dmls::ParallelFor(surfacePoints.size(),
+      0,
+      [&](std::size_t begin, std::size_t end)
+      {
+        for (std::size_t i = begin; i < end; ++i)
+        {
+          const std::int64_t nearest = this->ReferenceTree->Nearest(surfacePoints[i]);
+          thin[i] = nearest >= 0 && this->ReferenceThin[nearest];
+        }
+      },
+      {});
+    return thin;
+  }
+
   const dmlsbench::GroundTruth& Truth;
   const std::vector<std::uint8_t>& Kind;
   std::vector<dmls::Vec3> Reference;
-  double Spacing = 0.0;
-  std::size_t InlierCount = 0, UniformCount = 0, ClusteredCount = 0;
+  std::unique_ptr<dmls::KdTree> ReferenceTree;
+  std::vector<std::uint8_t> ReferenceThin, FarFromSurface;
+  double Spacing = 0.0, ThinThreshold = 0.0, ThinShare = Nan, NoisyThinP99 = Nan,
+         UniformInBand = Nan;
+  std::size_t InlierCount = 0, UniformCount = 0, ClusteredCount = 0, UniformFarCount = 0;
 };
 
 double Median(std::vector<double> values)
@@ -654,7 +752,7 @@ int Run(const Arguments& args)
 
 int Measure(const Arguments& args)
 {
-  args.Only({ "mesh", "cloud", "seed" }, true);
+  args.Only({ "mesh", "cloud", "seed", "noise" }, true);
   const auto cloud = dmlsbench::files::ReadCloud(args.Require("cloud"));
   const auto points = ToVec3(cloud.Points);
   std::unique_ptr<dmlsbench::GroundTruth> truth;
@@ -662,10 +760,15 @@ int Measure(const Arguments& args)
   if (!args.Get("mesh").empty())
   {
     truth.reset(new dmlsbench::GroundTruth(args.Get("mesh")));
-    yardstick.reset(new Yardstick(*truth, points, cloud.Kind, std::stoull(args.Get("seed", "1"))));
+    // The noise is a fraction of the diagonal, as in `make`; without it no noise band.
+    const std::string noise = args.Get("noise");
+    const double sigma = noise.empty() ? Nan : std::stod(noise) * truth->Diagonal();
+    yardstick.reset(
+      new Yardstick(*truth, points, cloud.Kind, std::stoull(args.Get("seed", "1")), sigma));
   }
   std::printf("file\tkept\tratio\trms\tmean\tp99\tmax\tuniform_surviving\tclustered_surviving\t"
-              "true_lost\tuncovered\tmove_median\tmove_rms\tmove_p99\tmove_max\n");
+              "true_lost\tuncovered\tthin_share\tthin_p99\tthin_ratio\tuniform_in_band\t"
+              "uniform_left_far\tmove_median\tmove_rms\tmove_p99\tmove_max\n");
   for (const std::string& file : args.Files)
   {
     const auto result = dmlsbench::files::ReadResult(file);
@@ -690,7 +793,8 @@ int Measure(const Arguments& args)
     if (yardstick)
     {
       const auto row = yardstick->Measure(out);
-      std::printf("%.4f\t%.4g\t%.4g\t%.4g\t%.4g\t%.4f\t%.4f\t%.4f\t%.4f\t",
+      std::printf("%.4f\t%.4g\t%.4g\t%.4g\t%.4g\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%.4g\t%.4f\t%.4f\t%."
+                  "4f\t",
         row.Ratio,
         row.Error.Rms,
         row.Error.Mean,
@@ -699,11 +803,19 @@ int Measure(const Arguments& args)
         row.UniformSurviving,
         row.ClusteredSurviving,
         row.TrueLost,
-        row.Uncovered);
+        row.Uncovered,
+        row.ThinShare,
+        row.ThinP99,
+        row.ThinRatio,
+        row.UniformInBand,
+        row.UniformLeftFar);
     }
     else
     {
-      std::printf("nan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\tnan\t");
+      for (int column = 0; column < 14; ++column)
+      {
+        std::printf("nan\t");
+      }
     }
     std::printf("%.4g\t%.4g\t%.4g\t%.4g\n", Median(distances), moved.Rms, moved.P99, moved.Max);
     std::fflush(stdout);
@@ -720,11 +832,13 @@ int Legacy(const Arguments& args)
   const dmls::PipelineParameters parameters = args.Parameters();
   const dmlsbench::GroundTruth truth(mesh);
   const dmlsbench::NoisyCase c = truth.Make(spec);
-  const Yardstick yardstick(truth, c.Points, c.Kind, spec.Seed);
+  const Yardstick yardstick(truth, c.Points, c.Kind, spec.Seed, c.Sigma);
   if (args.Header)
   {
-    std::cout << "label\tmesh\tsamples\tnoise\tuniform\tclustered\tmethod\tratio\trms\tp99\tmax\t"
-                 "uniform_surviving\tclustered_surviving\ttrue_lost\tuncovered\tseconds\tnote\n";
+    std::cout
+      << "label\tmesh\tsamples\tnoise\tuniform\tclustered\tmethod\tratio\trms\tp99\tmax\t"
+         "uniform_surviving\tclustered_surviving\ttrue_lost\tuncovered\tthin_share\tthin_p99\t"
+         "thin_ratio\tuniform_in_band\tuniform_left_far\tseconds\tnote\n";
   }
   std::stringstream list(args.Get("methods", "dmls"));
   std::string method;
@@ -733,7 +847,7 @@ int Legacy(const Arguments& args)
     const Output out = RunMethod(method, c.Points, c.Kind, parameters);
     const auto row = yardstick.Measure(out);
     std::printf("%s\t%s\t%zu\t%.4f\t%.3f\t%.3f\t%s\t%.3f\t%.3g\t%.3g\t%.3g\t%.4f\t%.4f\t%.4f\t%."
-                "4f\t%.3f\t%s\n",
+                "4f\t%.4f\t%.3g\t%.3f\t%.4f\t%.4f\t%.3f\t%s\n",
       args.Get("label").c_str(),
       BaseName(mesh).c_str(),
       spec.Samples,
@@ -749,6 +863,11 @@ int Legacy(const Arguments& args)
       row.ClusteredSurviving,
       method == "delaunay" ? 0.0 : row.TrueLost,
       row.Uncovered,
+      row.ThinShare,
+      row.ThinP99,
+      row.ThinRatio,
+      row.UniformInBand,
+      row.UniformLeftFar,
       out.Seconds,
       out.Note.c_str());
     std::fflush(stdout);

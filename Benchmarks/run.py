@@ -70,10 +70,12 @@ PARAMETER_OF["delaunay"] = "-"
 COLUMNS = ["part", "model", "samples", "noise", "uniform", "clustered", "seed", "repeat",
            "family", "method", "parameter", "points", "spacing", "sigma", "kept", "ratio", "rms", "mean",
            "p99", "max", "uniform_surviving", "clustered_surviving", "true_lost", "uncovered",
+           "thin_share", "thin_p99", "thin_ratio", "uniform_in_band", "uniform_left_far",
            "move_median", "move_rms", "move_p99", "move_max", "seconds", "wall", "peak_mb",
            "status", "note"]
 MEASURED = ["kept", "ratio", "rms", "mean", "p99", "max", "uniform_surviving",
-            "clustered_surviving", "true_lost", "uncovered", "move_median", "move_rms",
+            "clustered_surviving", "true_lost", "uncovered", "thin_share", "thin_p99",
+            "thin_ratio", "uniform_in_band", "uniform_left_far", "move_median", "move_rms",
             "move_p99", "move_max"]
 
 
@@ -143,10 +145,12 @@ class Runner:
         values.update({"status": "ok", "wall": wall, "peak_mb": peak})
         return values
 
-    def measure(self, mesh, seed, cloud, results):
+    def measure(self, mesh, seed, cloud, results, noise=None):
         command = [self.benchmark, "measure", "--cloud", cloud]
         if mesh:
             command += ["--mesh", mesh, "--seed", str(seed)]
+            if noise is not None:
+                command += ["--noise", str(noise)]  # for the noise band of the outliers
         stdout, code, _, _ = self.execute(command + results, "measure")
         if code != 0:
             return {}
@@ -204,7 +208,8 @@ def run_methods(runner, part, cloud, spacing, methods, repeats, mesh, seed, base
                 results.append((row, result))
             elif os.path.exists(result):
                 os.remove(result)
-    measured = runner.measure(mesh, seed, cloud, [r for _, r in results]) if results else {}
+    measured = runner.measure(mesh, seed, cloud, [r for _, r in results],
+                              base.get("noise")) if results else {}
     for row, result in results:
         values = measured.get(os.path.basename(result))
         if values is None:
