@@ -21,7 +21,8 @@ COLOURS = {"DelaunayMLS": "black", "k-NN MLS (our fit)": "tab:blue", "CGAL jet":
            "PCL SOR+MLS": "tab:olive", "CGAL Delaunay (yardstick)": "0.5"}
 NUMERIC = ["samples", "noise", "uniform", "clustered", "points", "spacing", "sigma", "kept", "ratio", "rms",
            "mean", "p99", "max", "uniform_surviving", "clustered_surviving", "true_lost",
-           "uncovered", "move_median", "move_rms", "move_p99", "move_max", "seconds", "wall",
+           "uncovered", "thin_share", "thin_p99", "thin_ratio", "uniform_in_band",
+           "uniform_left_far", "move_median", "move_rms", "move_p99", "move_max", "seconds", "wall",
            "peak_mb", "repeat"]
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
 SPDX = ["SPDX-FileCopyrightText: 2026 DelaunayMLS contributors",
@@ -38,12 +39,13 @@ def load(path):
                                    delimiter="\t"))
     for row in rows:
         for key in NUMERIC:
+            # Absent (tables from before a column existed), empty or NaN (undefined): None.
             try:
                 row[key] = float(row[key])
             except (KeyError, TypeError, ValueError):
                 row[key] = None
-        if row["ratio"] is not None and math.isnan(row["ratio"]):
-            row["ratio"] = None
+            if row[key] is not None and math.isnan(row[key]):
+                row[key] = None
     return rows
 
 
@@ -57,6 +59,11 @@ def load_machine(path):
                 key, _, value = line.rstrip("\n").partition("\t")
                 info[key] = value
     return info
+
+
+def worst(values):
+    """The largest of the values that are known (None if none is)."""
+    return max((v for v in values if v is not None), default=None)
 
 
 def fmt(value, digits=2):
@@ -266,6 +273,38 @@ def headline(cases, families):
     return lines
 
 
+def thin_bullet(cases, families):
+    """DelaunayMLS's p99 error in thin parts over the input's, beside the best peer's per case."""
+    peers = [f for f in families if f != "DelaunayMLS"]
+    parts, shares = [], []
+    for label, wanted in (("noise only", False), ("with outliers", True)):
+        keys = sorted(k for k in cases if has_outliers(k) == wanted and "dmls" in cases[k] and
+                      cases[k]["dmls"]["thin_ratio"] is not None)
+        if not keys:
+            continue
+        ours = [cases[k]["dmls"]["thin_ratio"] for k in keys]
+        shares += [cases[k]["dmls"]["thin_share"] for k in keys]
+        best, wins = [], 0
+        for k in keys:
+            rows = [r for r in cases[k].values() if r["family"] in peers and
+                    r["thin_ratio"] is not None]
+            if rows:
+                b = min(rows, key=lambda r: r["thin_ratio"])
+                best.append(b["thin_ratio"])
+                wins += cases[k]["dmls"]["thin_ratio"] <= b["thin_ratio"]
+        text = "%s: DelaunayMLS median %s (worst %s), ≤ 1 in %d/%d cases" % (
+            label, fmt(median(ours)), fmt(worst(ours)), sum(r <= 1.0 for r in ours), len(keys))
+        if best:
+            text += ", the best peer per case (best parameter) median %s, DelaunayMLS as good " \
+                    "or better in %d/%d" % (fmt(median(best)), wins, len(best))
+        parts.append(text)
+    if not parts:
+        return []
+    return ["- **Thin parts** (true solid thinner than 4 spacings, %s–%s of the surface; "
+            "target: p99 error there no worse than the input's, thin ratio ≤ 1): %s." % (
+                pct(min(shares)), pct(max(shares)), "; ".join(parts))]
+
+
 def losses(cases, families):
     """Cases where some peer at its best parameter beats DelaunayMLS, worst first."""
     entries = []
@@ -327,8 +366,9 @@ def per_case_table(cases, families):
 
 def per_method_table(rows, cases):
     lines = ["| tool | parameter | ratio (no outl.) median / worst | lost | uncovered | "
-             "ratio (outl.) median / worst | uniform left | clustered left | lost | uncovered | "
-             "seconds | peak MB |", "|" + "---|" * 12]
+             "thin ratio (no outl.) median / worst | ratio (outl.) median / worst | uniform left | "
+             "uniform left beyond 3σ | clustered left | lost | uncovered | thin ratio (outl.) "
+             "median / worst | seconds | peak MB |", "|" + "---|" * 15]
     for method in methods_in(rows):
         if method == "delaunay":
             continue
@@ -342,15 +382,20 @@ def per_method_table(rows, cases):
         clean, dirty = parts
         cells = [sample["family"], sample["parameter"]]
         cells.append("%s / %s" % (fmt(median(r["ratio"] for r in clean)),
-                                  fmt(max((r["ratio"] for r in clean), default=None))))
+                                  fmt(worst(r["ratio"] for r in clean))))
         cells += [pct(median(r["true_lost"] for r in clean)),
                   pct(median(r["uncovered"] for r in clean))]
+        cells.append("%s / %s" % (fmt(median(r["thin_ratio"] for r in clean)),
+                                  fmt(worst(r["thin_ratio"] for r in clean))))
         cells.append("%s / %s" % (fmt(median(r["ratio"] for r in dirty)),
-                                  fmt(max((r["ratio"] for r in dirty), default=None))))
+                                  fmt(worst(r["ratio"] for r in dirty))))
         cells += [pct(median(r["uniform_surviving"] for r in dirty), 0),
+                  pct(median(r["uniform_left_far"] for r in dirty), 0),
                   pct(median(r["clustered_surviving"] for r in dirty), 0),
                   pct(median(r["true_lost"] for r in dirty)),
                   pct(median(r["uncovered"] for r in dirty))]
+        cells.append("%s / %s" % (fmt(median(r["thin_ratio"] for r in dirty)),
+                                  fmt(worst(r["thin_ratio"] for r in dirty))))
         cells += [fmt(median(r["seconds"] for r in clean + dirty)),
                   fmt(median(r["peak_mb"] for r in clean + dirty), 0)]
         lines.append("| " + " | ".join(cells) + " |")
@@ -605,23 +650,34 @@ def details(output, cases):
     for key in sorted(cases, key=lambda k: (k[0], has_outliers(k), k[1])):
         case = cases[key]
         any_row = next(iter(case.values()))
+        # Case-wide numbers from any measured run (the Delaunay yardstick has none).
+        measured = next((r for r in case.values() if r.get("thin_share") is not None), any_row)
+        band = ""
+        if has_outliers(key):
+            band = " Uniform outliers within 3σ of the true surface: %s." % pct(
+                measured.get("uniform_in_band"))
         lines += ["## %s" % case_name(key), "",
-                  "%d points in, mean spacing %.4g." % (any_row["points"], any_row["spacing"]), "",
-                  "| tool | parameter | kept | ratio | rms | mean | p99 | max | uniform left | "
-                  "clustered left | lost | uncovered | s | peak MB |", "|" + "---|" * 14]
+                  "%d points in, mean spacing %.4g. Thin parts (thinner than 4 spacings): %s of "
+                  "the true surface.%s" % (any_row["points"], any_row["spacing"],
+                                           pct(measured.get("thin_share")), band), "",
+                  "| tool | parameter | kept | ratio | rms | mean | p99 | max | thin p99 | "
+                  "thin ratio | uniform left | uniform left beyond 3σ | clustered left | lost | "
+                  "uncovered | s | peak MB |", "|" + "---|" * 17]
         for method in methods_in(list(case.values())):
             r = case[method]
             if method == "delaunay":
-                lines.append("| CGAL Delaunay | – | – | – | – | – | – | – | – | – | – | – | %s "
-                             "| %s |" % (fmt(r["seconds"]), fmt(r["peak_mb"], 0)))
+                lines.append("| CGAL Delaunay |" + " – |" * 14 + " %s | %s |" % (
+                    fmt(r["seconds"]), fmt(r["peak_mb"], 0)))
                 continue
             lines.append("| %s | %s | %d | %s | %.3g | %.3g | %.3g | %.3g | %s | %s | %s | %s | "
-                         "%s | %s |" % (r["family"], r["parameter"], r["kept"], fmt(r["ratio"], 3),
-                                        r["rms"], r["mean"], r["p99"], r["max"],
-                                        pct(r["uniform_surviving"]),
-                                        pct(r["clustered_surviving"]), pct(r["true_lost"]),
-                                        pct(r["uncovered"]), fmt(r["seconds"]),
-                                        fmt(r["peak_mb"], 0)))
+                         "%s | %s | %s | %s | %s |" % (
+                             r["family"], r["parameter"], r["kept"], fmt(r["ratio"], 3), r["rms"],
+                             r["mean"], r["p99"], r["max"],
+                             "–" if r.get("thin_p99") is None else "%.3g" % r["thin_p99"],
+                             fmt(r.get("thin_ratio"), 3), pct(r["uniform_surviving"]),
+                             pct(r.get("uniform_left_far")), pct(r["clustered_surviving"]),
+                             pct(r["true_lost"]), pct(r["uncovered"]), fmt(r["seconds"]),
+                             fmt(r["peak_mb"], 0)))
         lines.append("")
     with open(os.path.join(output, "details.md"), "w") as f:
         f.write(HEADER + "\n".join(lines) + "\n")
@@ -657,7 +713,13 @@ def write(output, quick=False, readme=None):
                 "points to the true surface / the same for the noisy inliers (below 1 = better "
                 "than doing nothing; outliers left in the output count). **lost** = true points "
                 "the tool deleted; **uncovered** = true-surface samples farther than 2 spacings "
-                "from every output point (holes). Each tool is shown at each parameter value and at "
+                "from every output point (holes). **thin ratio** = 99th percentile of the distance to "
+                "the true surface of the output points in thin parts (where the true solid, along "
+                "the inward normal, is thinner than 4 mean spacings of the noisy inliers) / the "
+                "same for the noisy inliers there (≤ 1: no point pulled across). **uniform left "
+                "beyond 3σ** = share of the uniform outliers farther than 3σ from the true surface "
+                "that survive (nearer ones cannot be told from inliers). "
+                "Each tool is shown at each parameter value and at "
                 "its best value per case (*oracle*: it needs the ground truth to choose); "
                 "DelaunayMLS runs with its defaults only. PCL radii are multiples *s* of the "
                 "input's mean spacing (CGAL `compute_average_spacing`, 6 neighbours, on the noisy "
@@ -672,6 +734,7 @@ def write(output, quick=False, readme=None):
         text += verdict(cases, families)
         text.append("")
         text += headline(cases, families)
+        text += thin_bullet(cases, families)
         ratios = time_ratio(cases)
         if ratios:
             text.append("- **Time**: DelaunayMLS takes %s× (median, range %s–%s) the time of one "
