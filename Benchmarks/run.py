@@ -417,9 +417,12 @@ def main():
     sys.path.insert(0, HERE)
     import report
 
+    # Only the committed results refresh the README (not --quick, not another --output).
+    results = os.path.join(HERE, "results")
+    readme = os.path.join(HERE, "README.md") \
+        if not args.quick and os.path.abspath(output) == results else None
     if args.report_only:
-        report.write(output, quick=args.quick, readme=None if args.quick else
-                     os.path.join(HERE, "README.md"))
+        report.write(output, quick=args.quick, readme=readme)
         return 0
 
     if not args.skip_setup:
@@ -514,8 +517,7 @@ def main():
         f.write("".join("# %s\n" % line for line in SPDX))
         for key, value in info.items():
             f.write("%s\t%s\n" % (key, value))
-    count = report.write(output, quick=args.quick,
-                         readme=None if args.quick else os.path.join(HERE, "README.md"))
+    count = report.write(output, quick=args.quick, readme=readme)
     for failure in runner.failures:
         print("FAILED: " + failure, file=sys.stderr)
     print("benchmark: %d rows, %d failed runs, %.0f s; report in %s" %
