@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -119,14 +120,24 @@ Kernel::Vector_3 OutwardNormal(const Triangle& t, double side)
 }
 } // namespace
 
-std::vector<dmls::Vec3> GroundTruth::Sample(std::size_t count, std::uint64_t seed) const
+std::vector<dmls::Vec3> GroundTruth::Sample(std::size_t count,
+  std::uint64_t seed,
+  std::vector<dmls::Vec3>* outwardNormals) const
 {
   std::mt19937_64 random(seed);
   std::vector<dmls::Vec3> points(count);
-  dmls::Vec3 normal;
-  for (auto& p : points)
+  if (outwardNormals)
   {
-    SamplePoint(*this->Surface, random, p, normal);
+    outwardNormals->resize(count);
+  }
+  dmls::Vec3 normal;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    SamplePoint(*this->Surface, random, points[i], normal);
+    if (outwardNormals)
+    {
+      (*outwardNormals)[i] = this->Surface->Side * normal;
+    }
   }
   return points;
 }
@@ -218,46 +229,62 @@ std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points
 }
 
 std::vector<double> GroundTruth::Thickness(const std::vector<dmls::Vec3>& surfacePoints,
+  const std::vector<dmls::Vec3>& outwardNormals,
+  double reach,
   int threads) const
 {
+  if (outwardNormals.size() != surfacePoints.size())
+  {
+    throw std::invalid_argument("Thickness wants one normal per point");
+  }
   std::vector<double> thickness(surfacePoints.size(), std::numeric_limits<double>::infinity());
   const Tree& tree = *this->Surface->AabbTree;
-  const double side = this->Surface->Side;
-  // The ray starts a hair inside, so that it cannot hit the triangles around its start.
+  // The query starts a hair inside, so that it cannot meet the triangle it starts on.
   const double offset = 1e-7 * this->Diagonal();
+  if (!(reach > offset))
+  {
+    return thickness;
+  }
+  using Hit = Tree::Intersection_and_primitive_id<Kernel::Segment_3>::Type;
   dmls::ParallelFor(surfacePoints.size(),
     threads,
     [&](std::size_t begin, std::size_t end)
     {
+      std::vector<Hit> hits;
       for (std::size_t i = begin; i < end; ++i)
       {
         const dmls::Vec3& p = surfacePoints[i];
+        const dmls::Vec3& n = outwardNormals[i];
         const Kernel::Point_3 q(p[0], p[1], p[2]);
-        const auto own = tree.closest_point_and_primitive(q).second;
-        const Kernel::Vector_3 inward = -OutwardNormal(*own, side);
+        const Kernel::Vector_3 inward(-n[0], -n[1], -n[2]);
         if (inward == CGAL::NULL_VECTOR)
         {
           continue;
         }
+        // A segment as long as the reach, not a ray: the tree prunes far boxes at once.
         const Kernel::Point_3 start = q + offset * inward;
-        const auto hit = tree.first_intersection(
-          Kernel::Ray_3(start, inward), [own](const Primitive::Id& id) { return id == own; });
-        if (!hit)
-        {
-          continue;
-        }
-        // A ray in the plane of a triangle meets it in a segment: its nearer end counts.
+        hits.clear();
+        tree.all_intersections(
+          Kernel::Segment_3(start, q + reach * inward), std::back_inserter(hits));
         double d2 = std::numeric_limits<double>::infinity();
-        if (const auto* point = boost::get<Kernel::Point_3>(&hit->first))
+        for (const Hit& hit : hits)
         {
-          d2 = CGAL::squared_distance(start, *point);
+          // A segment in the plane of a triangle meets it in a segment: its nearer end counts.
+          if (const auto* point = boost::get<Kernel::Point_3>(&hit.first))
+          {
+            d2 = std::min(d2, CGAL::squared_distance(start, *point));
+          }
+          else if (const auto* piece = boost::get<Kernel::Segment_3>(&hit.first))
+          {
+            d2 = std::min({ d2,
+              CGAL::squared_distance(start, piece->source()),
+              CGAL::squared_distance(start, piece->target()) });
+          }
         }
-        else if (const auto* segment = boost::get<Kernel::Segment_3>(&hit->first))
+        if (d2 < std::numeric_limits<double>::infinity())
         {
-          d2 = std::min(CGAL::squared_distance(start, segment->source()),
-            CGAL::squared_distance(start, segment->target()));
+          thickness[i] = offset + std::sqrt(d2);
         }
-        thickness[i] = offset + std::sqrt(d2);
       }
     },
     {});

@@ -58,14 +58,22 @@ public:
    */
   std::vector<dmls::Vec3> OutwardNormals(const std::vector<dmls::Vec3>& points) const;
   /**
-   * Local thickness of the solid at points on its surface: the distance along
-   * the inward normal to where that ray leaves the solid again; infinity where
-   * it never does (a hole in an imperfect mesh).
+   * Local thickness of the solid at points on its surface, given the outward
+   * normal there: the distance along the inward normal to where that line
+   * leaves the solid again; infinity where that is farther than `reach` (or
+   * never, through a hole of an imperfect mesh).
    */
   std::vector<double> Thickness(const std::vector<dmls::Vec3>& surfacePoints,
+    const std::vector<dmls::Vec3>& outwardNormals,
+    double reach,
     int threads = 0) const;
-  /** Area-uniform samples of the true surface (for coverage). */
-  std::vector<dmls::Vec3> Sample(std::size_t count, std::uint64_t seed) const;
+  /**
+   * Area-uniform samples of the true surface (for coverage); `outwardNormals`,
+   * when given, receives the unit outward normal of each sample's triangle.
+   */
+  std::vector<dmls::Vec3> Sample(std::size_t count,
+    std::uint64_t seed,
+    std::vector<dmls::Vec3>* outwardNormals = nullptr) const;
   double Diagonal() const;
 
 private:

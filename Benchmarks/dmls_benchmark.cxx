@@ -430,14 +430,16 @@ public:
       this->ClusteredCount += kind[i] == 2;
     }
     this->InlierCount = inliers.size();
-    this->Reference = truth.Sample(inliers.size(), seed + 7);
+    std::vector<dmls::Vec3> referenceNormals;
+    this->Reference = truth.Sample(inliers.size(), seed + 7, &referenceNormals);
     this->Spacing = MeanSpacing(this->Reference);
 
     // Thin parts: where the solid is thinner than a ball of a few spacings of
     // the data, so that a smoothing neighbourhood takes in the other side too.
     this->ReferenceTree.reset(new dmls::KdTree(this->Reference));
     this->ThinThreshold = ThinSpacings * (inliers.size() > 6 ? CgalSpacing(inliers) : 0.0);
-    const std::vector<double> thickness = truth.Thickness(this->Reference);
+    const std::vector<double> thickness =
+      truth.Thickness(this->Reference, referenceNormals, this->ThinThreshold);
     this->ReferenceThin.resize(this->Reference.size());
     for (std::size_t i = 0; i < thickness.size(); ++i)
     {
