@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -31,6 +33,8 @@ struct TrueSurface
   std::vector<double> CumulativeArea;
   std::unique_ptr<Tree> AabbTree;
   dmls::Vec3 Low, High;
+  /** +1 when the triangles' winding makes the signed volume positive, else -1. */
+  double Side = 1.0;
 };
 
 GroundTruth::GroundTruth(const std::string& offPath)
@@ -62,6 +66,13 @@ GroundTruth::GroundTruth(const std::string& offPath)
   const auto box = CGAL::bbox_3(points.begin(), points.end());
   this->Surface->Low = { box.xmin(), box.ymin(), box.zmin() };
   this->Surface->High = { box.xmax(), box.ymax(), box.zmax() };
+  double volume = 0.0; // six times the signed volume
+  for (const auto& t : this->Surface->Triangles)
+  {
+    volume += CGAL::scalar_product(
+      t[0] - CGAL::ORIGIN, CGAL::cross_product(t[1] - CGAL::ORIGIN, t[2] - CGAL::ORIGIN));
+  }
+  this->Surface->Side = volume < 0.0 ? -1.0 : 1.0;
   this->Surface->AabbTree.reset(
     new Tree(this->Surface->Triangles.begin(), this->Surface->Triangles.end()));
   this->Surface->AabbTree->accelerate_distance_queries();
@@ -99,16 +110,34 @@ void SamplePoint(const TrueSurface& s,
   const double length = std::sqrt(n.squared_length());
   normal = { n.x() / length, n.y() / length, n.z() / length };
 }
+
+/** Unit outward normal of a triangle (zero for a degenerate one). */
+Kernel::Vector_3 OutwardNormal(const Triangle& t, double side)
+{
+  const Kernel::Vector_3 n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
+  const double length = std::sqrt(n.squared_length());
+  return length > 0.0 ? (side / length) * n : Kernel::Vector_3(0.0, 0.0, 0.0);
+}
 } // namespace
 
-std::vector<dmls::Vec3> GroundTruth::Sample(std::size_t count, std::uint64_t seed) const
+std::vector<dmls::Vec3> GroundTruth::Sample(std::size_t count,
+  std::uint64_t seed,
+  std::vector<dmls::Vec3>* outwardNormals) const
 {
   std::mt19937_64 random(seed);
   std::vector<dmls::Vec3> points(count);
-  dmls::Vec3 normal;
-  for (auto& p : points)
+  if (outwardNormals)
   {
-    SamplePoint(*this->Surface, random, p, normal);
+    outwardNormals->resize(count);
+  }
+  dmls::Vec3 normal;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    SamplePoint(*this->Surface, random, points[i], normal);
+    if (outwardNormals)
+    {
+      (*outwardNormals)[i] = this->Surface->Side * normal;
+    }
   }
   return points;
 }
@@ -169,9 +198,15 @@ NoisyCase GroundTruth::Make(const CaseSpec& spec) const
   return result;
 }
 
-std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points, int threads) const
+std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points,
+  int threads,
+  std::vector<dmls::Vec3>* closest) const
 {
   std::vector<double> distances(points.size(), 0.0);
+  if (closest)
+  {
+    closest->assign(points.size(), dmls::Vec3{ 0.0, 0.0, 0.0 });
+  }
   const Tree& tree = *this->Surface->AabbTree;
   dmls::ParallelFor(points.size(),
     threads,
@@ -180,34 +215,92 @@ std::vector<double> GroundTruth::Distances(const std::vector<dmls::Vec3>& points
       for (std::size_t i = begin; i < end; ++i)
       {
         const Kernel::Point_3 q(points[i][0], points[i][1], points[i][2]);
-        distances[i] = std::sqrt(tree.squared_distance(q));
+        // What the tree's squared_distance does, keeping the point it finds.
+        const Kernel::Point_3 c = tree.closest_point(q);
+        distances[i] = std::sqrt(CGAL::squared_distance(q, c));
+        if (closest)
+        {
+          (*closest)[i] = { c.x(), c.y(), c.z() };
+        }
       }
     },
     {});
   return distances;
 }
 
+std::vector<double> GroundTruth::Thickness(const std::vector<dmls::Vec3>& surfacePoints,
+  const std::vector<dmls::Vec3>& outwardNormals,
+  double reach,
+  int threads) const
+{
+  if (outwardNormals.size() != surfacePoints.size())
+  {
+    throw std::invalid_argument("Thickness wants one normal per point");
+  }
+  std::vector<double> thickness(surfacePoints.size(), std::numeric_limits<double>::infinity());
+  const Tree& tree = *this->Surface->AabbTree;
+  // The query starts a hair inside, so that it cannot meet the triangle it starts on.
+  const double offset = 1e-7 * this->Diagonal();
+  if (!(reach > offset))
+  {
+    return thickness;
+  }
+  using Hit = Tree::Intersection_and_primitive_id<Kernel::Segment_3>::Type;
+  dmls::ParallelFor(surfacePoints.size(),
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<Hit> hits;
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const dmls::Vec3& p = surfacePoints[i];
+        const dmls::Vec3& n = outwardNormals[i];
+        const Kernel::Point_3 q(p[0], p[1], p[2]);
+        const Kernel::Vector_3 inward(-n[0], -n[1], -n[2]);
+        if (inward == CGAL::NULL_VECTOR)
+        {
+          continue;
+        }
+        // A segment as long as the reach, not a ray: the tree prunes far boxes at once.
+        const Kernel::Point_3 start = q + offset * inward;
+        hits.clear();
+        tree.all_intersections(
+          Kernel::Segment_3(start, q + reach * inward), std::back_inserter(hits));
+        double d2 = std::numeric_limits<double>::infinity();
+        for (const Hit& hit : hits)
+        {
+          // A segment in the plane of a triangle meets it in a segment: its nearer end counts.
+          if (const auto* point = boost::get<Kernel::Point_3>(&hit.first))
+          {
+            d2 = std::min(d2, CGAL::squared_distance(start, *point));
+          }
+          else if (const auto* piece = boost::get<Kernel::Segment_3>(&hit.first))
+          {
+            d2 = std::min({ d2,
+              CGAL::squared_distance(start, piece->source()),
+              CGAL::squared_distance(start, piece->target()) });
+          }
+        }
+        if (d2 < std::numeric_limits<double>::infinity())
+        {
+          thickness[i] = offset + std::sqrt(d2);
+        }
+      }
+    },
+    {});
+  return thickness;
+}
+
 std::vector<dmls::Vec3> GroundTruth::OutwardNormals(const std::vector<dmls::Vec3>& points) const
 {
-  double volume = 0.0; // six times the signed volume
-  for (const auto& t : this->Surface->Triangles)
-  {
-    volume += CGAL::scalar_product(
-      t[0] - CGAL::ORIGIN, CGAL::cross_product(t[1] - CGAL::ORIGIN, t[2] - CGAL::ORIGIN));
-  }
-  const double side = volume < 0.0 ? -1.0 : 1.0;
   std::vector<dmls::Vec3> normals(points.size(), dmls::Vec3{ 0.0, 0.0, 0.0 });
   const Tree& tree = *this->Surface->AabbTree;
   for (std::size_t i = 0; i < points.size(); ++i)
   {
     const Kernel::Point_3 q(points[i][0], points[i][1], points[i][2]);
-    const Triangle& t = *tree.closest_point_and_primitive(q).second;
-    const Kernel::Vector_3 n = CGAL::cross_product(t[1] - t[0], t[2] - t[0]);
-    const double length = std::sqrt(n.squared_length());
-    if (length > 0.0)
-    {
-      normals[i] = { side * n.x() / length, side * n.y() / length, side * n.z() / length };
-    }
+    const Kernel::Vector_3 n =
+      OutwardNormal(*tree.closest_point_and_primitive(q).second, this->Surface->Side);
+    normals[i] = { n.x(), n.y(), n.z() };
   }
   return normals;
 }

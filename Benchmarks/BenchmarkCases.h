@@ -45,15 +45,35 @@ public:
   ~GroundTruth();
 
   NoisyCase Make(const CaseSpec& spec) const;
-  /** Unsigned distance to the mesh for each point. */
-  std::vector<double> Distances(const std::vector<dmls::Vec3>& points, int threads = 0) const;
+  /**
+   * Unsigned distance to the mesh for each point; `closest`, when given,
+   * receives the nearest point of the mesh to each.
+   */
+  std::vector<double> Distances(const std::vector<dmls::Vec3>& points,
+    int threads = 0,
+    std::vector<dmls::Vec3>* closest = nullptr) const;
   /**
    * Unit outward normal of the triangle nearest to each point (outward: the
    * side that makes the mesh's signed volume positive).
    */
   std::vector<dmls::Vec3> OutwardNormals(const std::vector<dmls::Vec3>& points) const;
-  /** Area-uniform samples of the true surface (for coverage). */
-  std::vector<dmls::Vec3> Sample(std::size_t count, std::uint64_t seed) const;
+  /**
+   * Local thickness of the solid at points on its surface, given the outward
+   * normal there: the distance along the inward normal to where that line
+   * leaves the solid again; infinity where that is farther than `reach` (or
+   * never, through a hole of an imperfect mesh).
+   */
+  std::vector<double> Thickness(const std::vector<dmls::Vec3>& surfacePoints,
+    const std::vector<dmls::Vec3>& outwardNormals,
+    double reach,
+    int threads = 0) const;
+  /**
+   * Area-uniform samples of the true surface (for coverage); `outwardNormals`,
+   * when given, receives the unit outward normal of each sample's triangle.
+   */
+  std::vector<dmls::Vec3> Sample(std::size_t count,
+    std::uint64_t seed,
+    std::vector<dmls::Vec3>* outwardNormals = nullptr) const;
   double Diagonal() const;
 
 private:

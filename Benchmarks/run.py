@@ -70,10 +70,12 @@ PARAMETER_OF["delaunay"] = "-"
 COLUMNS = ["part", "model", "samples", "noise", "uniform", "clustered", "seed", "repeat",
            "family", "method", "parameter", "points", "spacing", "sigma", "kept", "ratio", "rms", "mean",
            "p99", "max", "uniform_surviving", "clustered_surviving", "true_lost", "uncovered",
+           "thin_share", "thin_p99", "thin_ratio", "uniform_in_band", "uniform_left_far",
            "move_median", "move_rms", "move_p99", "move_max", "seconds", "wall", "peak_mb",
            "status", "note"]
 MEASURED = ["kept", "ratio", "rms", "mean", "p99", "max", "uniform_surviving",
-            "clustered_surviving", "true_lost", "uncovered", "move_median", "move_rms",
+            "clustered_surviving", "true_lost", "uncovered", "thin_share", "thin_p99",
+            "thin_ratio", "uniform_in_band", "uniform_left_far", "move_median", "move_rms",
             "move_p99", "move_max"]
 
 
@@ -143,10 +145,12 @@ class Runner:
         values.update({"status": "ok", "wall": wall, "peak_mb": peak})
         return values
 
-    def measure(self, mesh, seed, cloud, results):
+    def measure(self, mesh, seed, cloud, results, noise=None):
         command = [self.benchmark, "measure", "--cloud", cloud]
         if mesh:
             command += ["--mesh", mesh, "--seed", str(seed)]
+            if noise is not None:
+                command += ["--noise", str(noise)]  # for the noise band of the outliers
         stdout, code, _, _ = self.execute(command + results, "measure")
         if code != 0:
             return {}
@@ -204,7 +208,8 @@ def run_methods(runner, part, cloud, spacing, methods, repeats, mesh, seed, base
                 results.append((row, result))
             elif os.path.exists(result):
                 os.remove(result)
-    measured = runner.measure(mesh, seed, cloud, [r for _, r in results]) if results else {}
+    measured = runner.measure(mesh, seed, cloud, [r for _, r in results],
+                              base.get("noise")) if results else {}
     for row, result in results:
         values = measured.get(os.path.basename(result))
         if values is None:
@@ -412,9 +417,12 @@ def main():
     sys.path.insert(0, HERE)
     import report
 
+    # Only the committed results refresh the README (not --quick, not another --output).
+    results = os.path.join(HERE, "results")
+    readme = os.path.join(HERE, "README.md") \
+        if not args.quick and os.path.abspath(output) == results else None
     if args.report_only:
-        report.write(output, quick=args.quick, readme=None if args.quick else
-                     os.path.join(HERE, "README.md"))
+        report.write(output, quick=args.quick, readme=readme)
         return 0
 
     if not args.skip_setup:
@@ -509,8 +517,7 @@ def main():
         f.write("".join("# %s\n" % line for line in SPDX))
         for key, value in info.items():
             f.write("%s\t%s\n" % (key, value))
-    count = report.write(output, quick=args.quick,
-                         readme=None if args.quick else os.path.join(HERE, "README.md"))
+    count = report.write(output, quick=args.quick, readme=readme)
     for failure in runner.failures:
         print("FAILED: " + failure, file=sys.stderr)
     print("benchmark: %d rows, %d failed runs, %.0f s; report in %s" %
