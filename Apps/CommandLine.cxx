@@ -513,6 +513,18 @@ const std::vector<Group>& Groups()
             Require(x == 0 || x >= 6, o, v, "0 or in [6, 1000000]");
             f->SetMaximumSpreadSize(x);
           } },
+        { "--minimum-spread-size",
+          nullptr,
+          "N",
+          "extend a ball spread holding fewer than N points to the N nearest; 0 (off) or >= 6",
+          "MinimumSpreadSize",
+          [](Filter* f) { return Shown(f->GetMinimumSpreadSize()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const int x = Integer(o, v, 0, 1000000);
+            Require(x == 0 || x >= 6, o, v, "0 or in [6, 1000000]");
+            f->SetMinimumSpreadSize(x);
+          } },
         { "--remove-floating",
           nullptr,
           nullptr,

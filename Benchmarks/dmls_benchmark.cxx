@@ -100,6 +100,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "clamp", [](auto& q, double x) { q.Mls.RadiusClamp = x; } },
       { "residual", [](auto& q, double x) { q.Mls.ResidualThreshold = x; } },
       { "spreadcap", [](auto& q, double x) { q.Mls.MaximumSpreadSize = static_cast<int>(x); } },
+      { "minspread", [](auto& q, double x) { q.Mls.MinimumSpreadSize = static_cast<int>(x); } },
       { "floating", [](auto& q, double x) { q.Mls.RemoveFloatingPoints = x != 0; } },
     };
   const auto it = setters.find(key);

@@ -66,6 +66,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.RadiusClamp = this->RadiusClamp;
   parameters.ResidualThreshold = this->ResidualThreshold;
   parameters.MaximumSpreadSize = this->MaximumSpreadSize;
+  parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.DropOutliers = this->DropOutliers;
   parameters.SpreadScale = this->SpreadScale;
@@ -197,6 +198,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
+  os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";
   os << indent << "SpreadScale: " << this->SpreadScale << "\n";

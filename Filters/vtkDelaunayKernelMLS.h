@@ -106,6 +106,12 @@ public:
   ///@}
 
   ///@{
+  /** Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off). */
+  vtkSetMacro(MinimumSpreadSize, int);
+  vtkGetMacro(MinimumSpreadSize, int);
+  ///@}
+
+  ///@{
   /**
    * Also remove smoothed points floating a few noise widths off a denser sheet
    * facing the same way (default off; needs the classifier's InsideDirection).
@@ -152,6 +158,7 @@ protected:
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
   int MaximumSpreadSize = 96;
+  int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;
   double SpreadScale = 1.0;

@@ -76,6 +76,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Mls.RadiusClamp = this->RadiusClamp;
   parameters.Mls.ResidualThreshold = this->ResidualThreshold;
   parameters.Mls.MaximumSpreadSize = this->MaximumSpreadSize;
+  parameters.Mls.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.Mls.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.Mls.DropOutliers = this->DropOutliers;
   parameters.Mls.Threads = this->NumberOfThreads;
@@ -198,6 +199,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
+  os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";
   os << indent << "GenerateBalls: " << (this->GenerateBalls ? "On" : "Off") << "\n";

@@ -296,6 +296,16 @@ public:
 
   ///@{
   /**
+   * Extend a ball spread holding fewer points to this many nearest ones
+   * (default 20; 0 = off). At low noise the preliminary surface's edges are
+   * short and the spread radius holds too few points to smooth.
+   */
+  vtkSetMacro(MinimumSpreadSize, int);
+  vtkGetMacro(MinimumSpreadSize, int);
+  ///@}
+
+  ///@{
+  /**
    * Also remove smoothed points that float a few noise widths off a denser
    * sheet of the surface, facing the same way (default off). Removes most of a
    * clustered group of outliers pushed off the surface, or a ghost layer; it
@@ -378,6 +388,7 @@ protected:
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
   int MaximumSpreadSize = 96;
+  int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;
   bool GenerateBalls = false;

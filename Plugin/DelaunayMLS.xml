@@ -137,6 +137,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Keep only this many points of a ball spread, the nearest to its centre (default 96; 0 = all; otherwise at least 6). Dense scans whose noise is much thicker than the spacing have spreads of hundreds of points: the nearest ones fit thin parts better and cost less.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Extend a ball spread holding fewer points to this many nearest ones (default 20; 0 = off; otherwise at least 6 and at most Maximum Spread Size). At low noise the preliminary surface has short edges, and a ball of the spread radius holds too few points to smooth.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="RemoveFloatingPoints" command="SetRemoveFloatingPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Also remove smoothed points that float a few noise widths off a denser sheet of the surface facing the same way (default off): most of a clustered group of outliers pushed off the surface, or a ghost layer, goes; so do about 1 % of the true points where noise and features are of one size.</Documentation>
@@ -171,7 +175,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="MaximumSpreadSize"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="MaximumSpreadSize"/><Property name="MinimumSpreadSize"/>
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
@@ -369,6 +373,10 @@ Surface.
       <IntVectorProperty name="MaximumSpreadSize" command="SetMaximumSpreadSize" number_of_elements="1" default_values="96" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Most points of a ball spread, the nearest to its centre (default 96; 0 = all).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="RemoveFloatingPoints" command="SetRemoveFloatingPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

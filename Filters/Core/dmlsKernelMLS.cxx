@@ -433,6 +433,13 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("ResidualThreshold must be a finite number >= 0");
   }
+  if (this->MinimumSpreadSize != 0 &&
+    (this->MinimumSpreadSize < 6 || this->MinimumSpreadSize > 1000000 ||
+      (this->MaximumSpreadSize != 0 && this->MinimumSpreadSize > this->MaximumSpreadSize)))
+  {
+    throw InvalidParameterError(
+      "MinimumSpreadSize must be 0 (off) or lie in [6, 1000000] and not exceed MaximumSpreadSize");
+  }
   if (this->MaximumSpreadSize != 0 &&
     (this->MaximumSpreadSize < 6 || this->MaximumSpreadSize > 1000000))
   {
@@ -601,10 +608,13 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
         const double radius = parameters.SpreadScale * result.SpreadRadius[s];
         const auto cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
-        if (cap > 0)
+        keptTree.WithinRadius(center, radius, hits);
+        const auto floorSize = static_cast<std::size_t>(parameters.MinimumSpreadSize);
+        if (hits.size() < floorSize)
         {
-          // The cap nearest within the radius, then in index order like the ball.
-          keptTree.KNearest(center, cap, nearest, -1, radius * radius);
+          // Where the surface's edges are short (low noise) the ball holds a
+          // handful of points, which a quadratic nearly interpolates.
+          keptTree.KNearest(center, floorSize, nearest);
           hits.clear();
           for (const auto& hit : nearest)
           {
@@ -612,9 +622,23 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           }
           std::sort(hits.begin(), hits.end());
         }
-        else
+        if (cap > 0 && hits.size() > cap)
         {
-          keptTree.WithinRadius(center, radius, hits);
+          // The cap nearest of the ball (ties by index), then in index order
+          // like the ball: one range query and a selection cost less than a
+          // k-nearest search keeping a heap of the cap.
+          nearest.clear();
+          for (KdTree::Index h : hits)
+          {
+            nearest.emplace_back(SquaredDistance(center, keptPoints[h]), h);
+          }
+          std::nth_element(nearest.begin(), nearest.begin() + (cap - 1), nearest.end());
+          hits.clear();
+          for (std::size_t t = 0; t < cap; ++t)
+          {
+            hits.push_back(nearest[t].second);
+          }
+          std::sort(hits.begin(), hits.end());
         }
         spread.reserve(hits.size());
         for (KdTree::Index h : hits)

@@ -70,6 +70,12 @@ struct MlsParameters
    */
   int MaximumSpreadSize = 96;
   /**
+   * Extend a ball spread holding fewer points to this many nearest (0 = off).
+   * At low noise the preliminary surface's edges are short and a ball of the
+   * spread radius holds a handful of points, too few to smooth.
+   */
+  int MinimumSpreadSize = 20;
+  /**
    * Drop smoothed points that float a few noise widths off a denser sheet of
    * the surface (clustered outliers, ghost layers). Measured: fewer outliers
    * survive but about 1 % of the true points go with them (README).

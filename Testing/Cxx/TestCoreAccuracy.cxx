@@ -139,19 +139,20 @@ int main(int argc, char* argv[])
     std::vector<dmls::Vec3> oneThread, twoThreads;
     const Measure m = RunDelaunayMLS(truth, clean, 1, &oneThread);
     RunDelaunayMLS(truth, clean, 2, &twoThreads);
-    // Measured at 15K points: 0.49-0.50 on both models; k-NN MLS at its best k (40): 0.43.
-    Check(m.Ratio <= 0.55, model + ": noise only, RMS ratio", m.Ratio, 0.55);
+    // Measured at 15K points: 0.452 / 0.426 (triceratops / bunny00; 0.49-0.50 before ball
+    // spreads had a floor of 20 points); k-NN MLS at its best k (40): 0.425 / 0.43.
+    Check(m.Ratio <= 0.5, model + ": noise only, RMS ratio", m.Ratio, 0.5);
     Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
     // Measured: 3.1 % (triceratops), 1.2 % (bunny00) of the normals point inward.
     Check(m.Inward <= 0.045, model + ": noise only, normals pointing inward", m.Inward, 0.045);
     double bestKnn = 1e9;
     for (int k : { 10, 20, 40 })
       bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
-    // A known loss on noise alone at this density (see Benchmarks/README.md): within 1.25x.
-    Check(m.Ratio < 1.25 * bestKnn,
-      model + ": ratio within 1.25x of the best k-NN MLS (k=10,20,40)",
+    // Measured: 1.06x and 0.99x of the best k-NN MLS.
+    Check(m.Ratio < 1.15 * bestKnn,
+      model + ": ratio within 1.15x of the best k-NN MLS (k=10,20,40)",
       m.Ratio,
-      1.25 * bestKnn);
+      1.15 * bestKnn);
     Check(oneThread == twoThreads,
       model + ": 1 and 2 threads give identical output",
       oneThread == twoThreads,
@@ -167,9 +168,9 @@ int main(int argc, char* argv[])
     spec.UniformOutliers = 0.02;
     const dmlsbench::NoisyCase outliers = truth.Make(spec);
     const Measure o = RunDelaunayMLS(truth, outliers, 0);
-    // Measured (20K points): ratio 0.47, 20-28 % of uniform outliers survive (projected onto
-    // the surface), 0.1 % of true points lost.
-    Check(o.Ratio <= 0.6, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.6);
+    // Measured (15K points): ratio 0.51 / 0.46, 31 % / 25 % of uniform outliers survive
+    // (most projected onto the surface), no true point lost.
+    Check(o.Ratio <= 0.58, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.58);
     Check(o.UniformSurviving <= 0.4,
       model + ": 2 % uniform outliers, surviving",
       o.UniformSurviving,
@@ -178,9 +179,9 @@ int main(int argc, char* argv[])
       o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
 
     // A clustered group pushed 5-10 sigma off one region is a second sheet the
-    // defaults keep (ratio 0.84 / 0.81, all of it survives); RemoveFloatingPoints
-    // drops most of it. Measured (15K): ratio 0.567 / 0.571, clustered surviving
-    // 15 % / 31 %, true points lost 1.06 % / 0.68 % (triceratops / bunny00).
+    // defaults keep (ratio 0.78 / 0.72, all of it survives); RemoveFloatingPoints
+    // drops most of it. Measured (15K): ratio 0.50 / 0.52, clustered surviving
+    // 15 % / 37 %, true points lost 0.57 % / 0.25 % (triceratops / bunny00).
     spec.ClusteredOutliers = 0.01;
     const dmlsbench::NoisyCase clustered = truth.Make(spec);
     const Measure kept = RunDelaunayMLS(truth, clustered, 0);

@@ -171,6 +171,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetNumberOfPasses(parameters.Mls.Passes);
   filter->SetResidualThreshold(parameters.Mls.ResidualThreshold);
   filter->SetMaximumSpreadSize(parameters.Mls.MaximumSpreadSize);
+  filter->SetMinimumSpreadSize(parameters.Mls.MinimumSpreadSize);
   filter->SetRemoveFloatingPoints(parameters.Mls.RemoveFloatingPoints);
   filter->SetRadiusClamp(parameters.Mls.RadiusClamp);
   filter->SetDropOutliers(parameters.Mls.DropOutliers);
