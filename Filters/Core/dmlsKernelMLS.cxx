@@ -587,6 +587,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     {
       std::vector<KdTree::Index> hits;
       std::vector<std::pair<double, KdTree::Index>> nearest;
+      bool crowded = false;
       for (std::size_t k = begin; k < end; ++k)
       {
         const std::uint32_t i = keptIndices[k];
@@ -608,37 +609,48 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
         const double radius = parameters.SpreadScale * result.SpreadRadius[s];
         const auto cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
-        keptTree.WithinRadius(center, radius, hits);
-        const auto floorSize = static_cast<std::size_t>(parameters.MinimumSpreadSize);
-        if (hits.size() < floorSize)
+        // The cap nearest of the ball (ties by index), in index order like the
+        // ball. Both queries give the same set; a range query and a selection
+        // is cheaper while balls hold a few times the cap, a k-nearest search
+        // beyond, so the last spread decides which one the next uses.
+        auto takeNearest = [&]()
         {
-          // Where the surface's edges are short (low noise) the ball holds a
-          // handful of points, which a quadratic nearly interpolates.
-          keptTree.KNearest(center, floorSize, nearest);
           hits.clear();
           for (const auto& hit : nearest)
           {
             hits.push_back(hit.second);
           }
           std::sort(hits.begin(), hits.end());
-        }
-        if (cap > 0 && hits.size() > cap)
+        };
+        if (cap > 0 && crowded)
         {
-          // The cap nearest of the ball (ties by index), then in index order
-          // like the ball: one range query and a selection cost less than a
-          // k-nearest search keeping a heap of the cap.
-          nearest.clear();
-          for (KdTree::Index h : hits)
+          keptTree.KNearest(center, cap, nearest, -1, radius * radius);
+          takeNearest();
+          crowded = nearest.size() == cap;
+        }
+        else
+        {
+          keptTree.WithinRadius(center, radius, hits);
+          crowded = cap > 0 && hits.size() > 2 * cap;
+          if (cap > 0 && hits.size() > cap)
           {
-            nearest.emplace_back(SquaredDistance(center, keptPoints[h]), h);
+            nearest.clear();
+            for (KdTree::Index h : hits)
+            {
+              nearest.emplace_back(SquaredDistance(center, keptPoints[h]), h);
+            }
+            std::nth_element(nearest.begin(), nearest.begin() + (cap - 1), nearest.end());
+            nearest.resize(cap);
+            takeNearest();
           }
-          std::nth_element(nearest.begin(), nearest.begin() + (cap - 1), nearest.end());
-          hits.clear();
-          for (std::size_t t = 0; t < cap; ++t)
-          {
-            hits.push_back(nearest[t].second);
-          }
-          std::sort(hits.begin(), hits.end());
+        }
+        const auto floorSize = static_cast<std::size_t>(parameters.MinimumSpreadSize);
+        if (hits.size() < floorSize)
+        {
+          // Where the surface's edges are short (low noise) the ball holds a
+          // handful of points, which a quadratic nearly interpolates.
+          keptTree.KNearest(center, floorSize, nearest);
+          takeNearest();
         }
         spread.reserve(hits.size());
         for (KdTree::Index h : hits)
