@@ -310,7 +310,9 @@ public:
    * sheet of the surface, facing the same way (default off). Removes most of a
    * clustered group of outliers pushed off the surface, or a ghost layer; it
    * also removes about 1 % of the true points where noise and features are of
-   * one size (the README gives the numbers).
+   * one size, and where the noise is thick against the spacing it multiplies
+   * the time of the MLS stage (about 9x on 400K points; the README gives the
+   * numbers).
    */
   vtkSetMacro(RemoveFloatingPoints, bool);
   vtkGetMacro(RemoveFloatingPoints, bool);

@@ -143,7 +143,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </IntVectorProperty>
       <IntVectorProperty name="RemoveFloatingPoints" command="SetRemoveFloatingPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Also remove smoothed points that float a few noise widths off a denser sheet of the surface facing the same way (default off): most of a clustered group of outliers pushed off the surface, or a ghost layer, goes; so do about 1 % of the true points where noise and features are of one size.</Documentation>
+        <Documentation>Also remove smoothed points that float a few noise widths off a denser sheet of the surface facing the same way (default off): most of a clustered group of outliers pushed off the surface, or a ghost layer, goes; so do about 1 % of the true points where noise and features are of one size. Slow where the noise is thick against the spacing (the MLS stage about 9x longer on 400K points).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="DropOutliers" command="SetDropOutliers" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
