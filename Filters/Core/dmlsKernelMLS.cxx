@@ -168,33 +168,23 @@ double Median(std::vector<double>& values)
  * the k-nearest-neighbour graph that prefers the most parallel normals (Hoppe
  * et al. 1992), then each piece of the tree takes the side that most of its
  * inside directions agree with. Mislabelled balls thus cannot flip a patch on
- * their own; only the majority of a piece decides its side.
+ * their own; only the majority of a piece decides its side. `tree` holds
+ * `nodePositions`, the positions of `nodes`; returns per node whether its
+ * normal was flipped.
  */
-void OrientAlongSpanningTree(const std::vector<Vec3>& positions,
+std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_t>& nodes,
+  const std::vector<Vec3>& nodePositions,
+  const KdTree& tree,
   std::vector<Vec3>& normals,
-  const std::vector<std::uint32_t>& keptIndices,
   const std::vector<Vec3>& inside,
   int threads)
 {
-  std::vector<std::uint32_t> nodes;
-  for (std::uint32_t i : keptIndices)
-  {
-    if (Dot(normals[i], normals[i]) > 0.5)
-    {
-      nodes.push_back(i);
-    }
-  }
   const std::size_t m = nodes.size();
+  std::vector<std::uint8_t> flipped(m, 0);
   if (m < 2)
   {
-    return;
+    return flipped;
   }
-  std::vector<Vec3> nodePositions(m);
-  for (std::size_t a = 0; a < m; ++a)
-  {
-    nodePositions[a] = positions[nodes[a]];
-  }
-  const KdTree tree(nodePositions);
   constexpr std::size_t neighborCount = 8;
   const std::size_t k = std::min(neighborCount, m - 1);
   std::vector<std::uint32_t> nearest(m * k);
@@ -297,8 +287,10 @@ void OrientAlongSpanningTree(const std::vector<Vec3>& positions,
     if ((sign[a] < 0) != (vote[piece[a]] > 0.0))
     {
       normals[nodes[a]] = -1.0 * normals[nodes[a]];
+      flipped[a] = 1;
     }
   }
+  return flipped;
 }
 
 /**
@@ -312,22 +304,17 @@ void OrientAlongSpanningTree(const std::vector<Vec3>& positions,
  * spreads are too thick to give a plane, a ghost layer, a stray outlier.
  * `noise[i]` is the robust scale of how far the spread of point i moved.
  */
-std::vector<std::uint8_t> FindFloatingPoints(const std::vector<Vec3>& positions,
+std::vector<std::uint8_t> FindFloatingPoints(const std::vector<std::uint32_t>& nodes,
+  const std::vector<Vec3>& nodePositions,
+  const KdTree& tree,
   const std::vector<Vec3>& normals,
   const std::vector<std::array<double, 6>>& hessians,
   const std::vector<double>& noise,
   const std::vector<double>& reach,
-  const std::vector<std::uint32_t>& nodes,
   int threads,
   const ProgressCallback& progress)
 {
   const std::size_t m = nodes.size();
-  std::vector<Vec3> nodePositions(m);
-  for (std::size_t a = 0; a < m; ++a)
-  {
-    nodePositions[a] = positions[nodes[a]];
-  }
-  const KdTree tree(nodePositions);
   // Integer counts: the sums do not depend on the order the threads add them.
   std::vector<std::atomic<std::uint32_t>> vouched(m), against(m);
   ParallelFor(
@@ -356,7 +343,7 @@ std::vector<std::uint8_t> FindFloatingPoints(const std::vector<Vec3>& positions,
         for (KdTree::Index h : hits)
         {
           const std::uint32_t j = nodes[h];
-          const Vec3 d = positions[j] - positions[i];
+          const Vec3 d = nodePositions[h] - nodePositions[a];
           const Vec3 t = d - Dot(d, na) * na;
           if (Dot(t, t) > lateral * lateral)
           {
@@ -402,6 +389,42 @@ std::vector<std::uint8_t> FindFloatingPoints(const std::vector<Vec3>& positions,
     floating[a] = no >= 3 && no > vouched[a].load();
   }
   return floating;
+}
+
+/**
+ * How far each kept point moved, and per kept point 1.4826 x the median of
+ * that over its spread: a robust scale of the noise where it lies.
+ */
+void MeasureMovement(const std::vector<Vec3>& points,
+  const std::vector<Vec3>& smoothed,
+  const std::vector<std::uint32_t>& keptIndices,
+  const std::vector<std::vector<std::uint32_t>>& spreads,
+  int threads,
+  std::vector<double>& displacement,
+  std::vector<double>& spreadMovement)
+{
+  displacement.assign(points.size(), 0.0);
+  spreadMovement.assign(points.size(), 0.0);
+  for (std::uint32_t i : keptIndices)
+  {
+    displacement[i] = Distance(points[i], smoothed[i]);
+  }
+  ParallelFor(keptIndices.size(),
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<double> moved;
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        moved.clear();
+        for (std::uint32_t j : spreads[k])
+        {
+          moved.push_back(displacement[j]);
+        }
+        spreadMovement[keptIndices[k]] = 1.4826 * Median(moved);
+      }
+    },
+    {});
 }
 
 } // namespace
@@ -694,56 +717,37 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     current.swap(next);
   }
 
+  std::vector<double> displacement, spreadMovement;
+  if (parameters.ResidualThreshold > 0.0 || parameters.RemoveFloatingPoints)
+  {
+    MeasureMovement(
+      points, current, keptIndices, spreads, parameters.Threads, displacement, spreadMovement);
+  }
   // Optional residual test: a point far off its own fit, relative to how far
   // its spread moved, does not belong to the surface.
   if (parameters.ResidualThreshold > 0.0)
   {
-    std::vector<double> displacement(n, 0.0);
-    for (std::uint32_t i : keptIndices)
+    for (std::size_t k = 0; k < keptIndices.size(); ++k)
     {
-      displacement[i] = Distance(points[i], current[i]);
-    }
-    std::vector<std::uint8_t> reject(n, 0);
-    ParallelFor(
-      keptIndices.size(),
-      parameters.Threads,
-      [&](std::size_t begin, std::size_t end)
-      {
-        std::vector<double> values;
-        for (std::size_t k = begin; k < end; ++k)
-        {
-          const std::uint32_t i = keptIndices[k];
-          if (result.FitDegree[i] == 0 || spreads[k].size() < 6)
-          {
-            continue;
-          }
-          values.clear();
-          for (std::uint32_t j : spreads[k])
-          {
-            values.push_back(displacement[j]);
-          }
-          const double deviation = 1.4826 * Median(values);
-          reject[i] = deviation > 0.0 && displacement[i] > parameters.ResidualThreshold * deviation;
-        }
-      },
-      SubRange(progress, 0.9, 0.97));
-    for (std::uint32_t i : keptIndices)
-    {
-      if (reject[i])
+      const std::uint32_t i = keptIndices[k];
+      const double deviation = spreadMovement[i];
+      if (result.FitDegree[i] != 0 && spreads[k].size() >= 6 && deviation > 0.0 &&
+        displacement[i] > parameters.ResidualThreshold * deviation)
       {
         result.Kept[i] = 0;
       }
     }
   }
+  if (progress && !progress(0.93))
+  {
+    throw AbortedError();
+  }
 
   std::vector<Vec3> inside(insideDirection.empty() ? 0 : n, Vec3{ 0.0, 0.0, 0.0 });
-  for (std::uint32_t i = 0; i < n; ++i)
+  for (std::uint32_t i : keptIndices)
   {
     if (!result.Kept[i])
     {
-      ++result.OutlierCount;
-      result.Normals[i] = { 0.0, 0.0, 0.0 };
-      result.FitDegree[i] = 0;
       continue;
     }
     result.Positions[i] = current[i];
@@ -757,68 +761,70 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       inside[i] = Norm(insideDirection[i]) > 0.0 ? insideDirection[i] : insideDirection[s];
     }
   }
-  const std::vector<Vec3> unorientedNormals =
-    parameters.RemoveFloatingPoints ? result.Normals : std::vector<Vec3>();
-  if (!insideDirection.empty())
-  {
-    OrientAlongSpanningTree(
-      result.Positions, result.Normals, keptIndices, inside, parameters.Threads);
-  }
   if (parameters.RemoveFloatingPoints && insideDirection.empty())
   {
     result.Warnings.push_back("RemoveFloatingPoints needs the inside directions of the ball "
                               "classification to orient the normals: no point was removed by it");
   }
-  else if (parameters.RemoveFloatingPoints)
+  if (!insideDirection.empty())
   {
-    std::vector<double> displacement(n, 0.0), noise(n, 0.0);
+    // The kept points with a fitted normal, at their smoothed positions: the
+    // orientation and the floating-point test search the same tree.
+    std::vector<std::uint32_t> nodes;
     for (std::uint32_t i : keptIndices)
     {
-      displacement[i] = Distance(points[i], current[i]);
+      if (result.Kept[i] && Dot(result.Normals[i], result.Normals[i]) > 0.5)
+      {
+        nodes.push_back(i);
+      }
     }
-    std::vector<std::uint32_t> nodes;
-    std::vector<double> moved;
-    for (std::size_t k = 0; k < keptIndices.size(); ++k)
-    {
-      const std::uint32_t i = keptIndices[k];
-      if (!result.Kept[i] || Dot(result.Normals[i], result.Normals[i]) < 0.5)
-      {
-        continue;
-      }
-      moved.clear();
-      for (std::uint32_t j : spreads[k])
-      {
-        moved.push_back(displacement[j]);
-      }
-      noise[i] = 1.4826 * Median(moved);
-      if (Dot(unorientedNormals[i], result.Normals[i]) < 0.0)
-      {
-        for (double& h : hessians[i])
-        {
-          h = -h; // the height is measured along the flipped normal now
-        }
-      }
-      nodes.push_back(i);
-    }
-    const std::vector<std::uint8_t> floating = FindFloatingPoints(result.Positions,
-      result.Normals,
-      hessians,
-      noise,
-      result.SpreadRadius,
-      nodes,
-      parameters.Threads,
-      SubRange(progress, 0.97, 0.995));
+    std::vector<Vec3> nodePositions(nodes.size());
     for (std::size_t a = 0; a < nodes.size(); ++a)
     {
-      if (floating[a])
+      nodePositions[a] = result.Positions[nodes[a]];
+    }
+    const KdTree nodeTree(nodePositions);
+    const std::vector<std::uint8_t> flipped = OrientAlongSpanningTree(
+      nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
+    if (parameters.RemoveFloatingPoints)
+    {
+      for (std::size_t a = 0; a < nodes.size(); ++a)
       {
-        const std::uint32_t i = nodes[a];
-        result.Kept[i] = 0;
-        result.Positions[i] = points[i];
-        result.Normals[i] = { 0.0, 0.0, 0.0 };
-        result.FitDegree[i] = 0;
-        ++result.OutlierCount;
+        if (flipped[a])
+        {
+          for (double& h : hessians[nodes[a]])
+          {
+            h = -h; // the height is measured along the flipped normal now
+          }
+        }
       }
+      const std::vector<std::uint8_t> floating = FindFloatingPoints(nodes,
+        nodePositions,
+        nodeTree,
+        result.Normals,
+        hessians,
+        spreadMovement,
+        result.SpreadRadius,
+        parameters.Threads,
+        SubRange(progress, 0.97, 0.995));
+      for (std::size_t a = 0; a < nodes.size(); ++a)
+      {
+        if (floating[a])
+        {
+          result.Kept[nodes[a]] = 0;
+        }
+      }
+    }
+  }
+  // Every point removed by any test leaves unmoved, without a fit.
+  for (std::uint32_t i = 0; i < n; ++i)
+  {
+    if (!result.Kept[i])
+    {
+      ++result.OutlierCount;
+      result.Positions[i] = points[i];
+      result.Normals[i] = { 0.0, 0.0, 0.0 };
+      result.FitDegree[i] = 0;
     }
   }
   if (progress && !progress(1.0))
