@@ -87,6 +87,8 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "edgespacing", [](auto& q, double x) { q.Cocone.EdgeSpacingFactor = x; } },
       { "component", [](auto& q, double x) { q.Cocone.MinimumComponentFraction = x; } },
       { "sparsesample", [](auto& q, double x) { q.Cocone.SparseSampleFactor = x; } },
+      { "sparseneighbors",
+        [](auto& q, double x) { q.Cocone.SparseSampleNeighbors = static_cast<int>(x); } },
       { "maxedge", [](auto& q, double x) { q.Cocone.MaximumEdgeFactor = x; } },
       { "spread", [](auto& q, double x) { q.Mls.Spread = static_cast<dmls::SpreadMode>(x != 0); } },
       { "center",

@@ -186,7 +186,9 @@ public:
   ///@{
   /**
    * Preliminary-surface pruning: sample points whose mean neighbour distance
-   * exceeds SparseSampleFactor times the median are left out (default 3, 0 = off);
+   * exceeds SparseSampleFactor times the spacing around them (the 10th
+   * percentile over their 32 nearest sample points, so a sparse region next
+   * to a dense one keeps its points) are left out (default 3, 0 = off);
    * triangles with an edge longer than EdgeSpacingFactor times the smaller
    * spacing of its ends are dropped (default 3, 0 = off); pieces with fewer
    * vertices than MinimumComponentFraction of the largest are dropped

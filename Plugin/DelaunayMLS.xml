@@ -75,7 +75,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SparseSampleFactor" command="SetSparseSampleFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Leave out of the preliminary surface the sample points whose mean neighbour distance within the sample exceeds this multiple of the median (default 3; 0 = off). Removes stray points that reached the sample.</Documentation>
+        <Documentation>Leave out of the preliminary surface the sample points whose mean neighbour distance within the sample exceeds this multiple of the spacing around it (the 10th percentile over its 32 nearest sample points; default 3; 0 = off). Removes stray points that reached the sample; a sparsely sampled region next to a denser one keeps its points.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EdgeSpacingFactor" command="SetEdgeSpacingFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
@@ -282,7 +282,7 @@ All Points to reconstruct a surface from already smoothed points (the paper's Fi
       </DoubleVectorProperty>
       <DoubleVectorProperty name="SparseSampleFactor" command="SetSparseSampleFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Leave out of the preliminary surface the sample points whose mean neighbour distance within the sample exceeds this multiple of the median (default 3; 0 = off). Removes stray points that reached the sample.</Documentation>
+        <Documentation>Leave out of the preliminary surface the sample points whose mean neighbour distance within the sample exceeds this multiple of the spacing around it (the 10th percentile over its 32 nearest sample points; default 3; 0 = off). Removes stray points that reached the sample; a sparsely sampled region next to a denser one keeps its points.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EdgeSpacingFactor" command="SetEdgeSpacingFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>

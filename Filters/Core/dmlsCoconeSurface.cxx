@@ -4,6 +4,7 @@
 
 #include "dmlsBigBallClassifier.h"
 #include "dmlsDelaunay.h"
+#include "dmlsKdTree.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
 
@@ -43,6 +44,10 @@ void CoconeParameters::Validate() const
   {
     throw InvalidParameterError("SparseSampleFactor must be 0 (off) or a finite number >= 1");
   }
+  if (this->SparseSampleNeighbors < 0)
+  {
+    throw InvalidParameterError("SparseSampleNeighbors must be 0 (the global median) or more");
+  }
   if (!(this->MinimumComponentFraction >= 0.0 && this->MinimumComponentFraction <= 1.0))
   {
     throw InvalidParameterError("MinimumComponentFraction must lie in [0, 1]");
@@ -67,14 +72,46 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   if (parameters.SparseSampleFactor > 0.0 && samplePoints.size() > 5)
   {
     const std::vector<double> spacing =
-      MeanNeighborDistances(samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.05));
-    std::vector<double> sorted = spacing;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    const double limit = parameters.SparseSampleFactor * sorted[sorted.size() / 2];
+      MeanNeighborDistances(samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.03));
+    std::vector<double> limit(spacing.size());
+    if (parameters.SparseSampleNeighbors <= 0)
+    {
+      std::vector<double> sorted = spacing;
+      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+      std::fill(
+        limit.begin(), limit.end(), parameters.SparseSampleFactor * sorted[sorted.size() / 2]);
+    }
+    else
+    {
+      const KdTree tree(samplePoints);
+      const std::size_t k = std::min<std::size_t>(
+        static_cast<std::size_t>(parameters.SparseSampleNeighbors), samplePoints.size() - 1);
+      ParallelFor(
+        samplePoints.size(),
+        parameters.Threads,
+        [&](std::size_t begin, std::size_t end)
+        {
+          std::vector<std::pair<double, KdTree::Index>> neighbors;
+          std::vector<double> around;
+          for (std::size_t i = begin; i < end; ++i)
+          {
+            tree.KNearest(samplePoints[i], k, neighbors, static_cast<std::int64_t>(i));
+            around.clear();
+            for (const auto& n : neighbors)
+            {
+              around.push_back(spacing[n.second]);
+            }
+            const std::size_t at = around.size() / 10;
+            std::nth_element(around.begin(), around.begin() + at, around.end());
+            limit[i] = parameters.SparseSampleFactor * around[at];
+          }
+        },
+        SubRange(progress, 0.03, 0.05));
+    }
     std::vector<Vec3> densePoints;
     for (std::size_t i = 0; i < sample.size(); ++i)
     {
-      if (spacing[i] <= limit)
+      if (spacing[i] <= limit[i])
       {
         denseSample.push_back(sample[i]);
         densePoints.push_back(samplePoints[i]);

@@ -40,9 +40,19 @@ struct CoconeParameters
   double MinimumComponentFraction = 0.05;
   /**
    * Leave out of the triangulation sample points whose mean neighbour distance
-   * (within the sample) exceeds this multiple of the median (0 = off).
+   * (within the sample) exceeds this multiple of a local reference spacing
+   * (0 = off): an outlier on an inner big ball is sparse next to the surface
+   * points around it.
    */
   double SparseSampleFactor = 3.0;
+  /**
+   * The reference is the 10th percentile of the spacings of this many nearest
+   * sample points: local, so that a sparsely sampled region next to a much
+   * denser one keeps its points, and a low percentile, so that outliers
+   * crowding inside a solid do not set their own reference. 0 = the median
+   * of the whole sample (a 100 times denser patch then prunes the rest).
+   */
+  int SparseSampleNeighbors = 32;
   /**
    * Keep at most two triangles per edge, preferring those whose normal agrees
    * best with the pole vectors of their vertices: an edge-manifold surface.

@@ -434,14 +434,18 @@ void NonFinite()
 void DensityVariation()
 {
   std::printf("-- a 100x denser patch\n");
-  // Measured with the defaults: the dense patch loses nothing and its RMS drops
-  // from 0.0020 to 0.0011, but the sparse part loses 2959 of its 3000 points
-  // (see --known-bugs).
+  // Measured with the defaults: 19 of the 3000 sparse points lost (those whose
+  // nearest sample neighbours lie in the patch), none of the patch; RMS 0.0020
+  // -> 0.0008 and 0.0007. With the sample's global median as the sparse-sample
+  // reference (SparseSampleNeighbors 0 in the core) 2959 of 3000 were lost.
   const PartResult defaults = SmoothDensePatch({});
-  Check(defaults.Lost[1] <= 30 && defaults.After[1] < 0.8 * defaults.Before[1],
-    "density x100, defaults: the dense patch is kept (<= 1 % lost) and smoothed");
-  // Without sparse-sample pruning both parts survive: measured 6 and 0 lost, RMS
-  // 0.0020 -> 0.0012 and 0.0011.
+  Check(defaults.Lost[0] <= 30 && defaults.Lost[1] <= 30,
+    "density x100, defaults: at most 1 % of either part removed");
+  Check(
+    defaults.After[0] < 0.6 * defaults.Before[0] && defaults.After[1] < 0.6 * defaults.Before[1],
+    "density x100, defaults: both parts smoothed below 0.6 of the input's RMS");
+  // Without sparse-sample pruning: measured 0 and 0 lost, RMS 0.0020 -> 0.0008
+  // and 0.0007.
   const PartResult unpruned =
     SmoothDensePatch([](vtkDelaunayMLSSmoothing* f) { f->SetSparseSampleFactor(0.0); });
   Check(unpruned.Lost[0] <= 30 && unpruned.Lost[1] <= 30,
@@ -884,15 +888,6 @@ void SurfaceOrientation()
 void KnownBugs()
 {
   std::printf("-- known bugs\n");
-  // A 100x denser patch: with the default SparseSampleFactor the sample points
-  // of the sparse part are all 'sparse' against the median spacing (set by the
-  // patch), are left out of the preliminary surface and are then removed as
-  // outliers (measured: 2959 of 3000).
-  {
-    const PartResult defaults = SmoothDensePatch({});
-    Check(defaults.Lost[0] <= 30,
-      "density x100, defaults: at most 1 % of the sparse part removed as outliers");
-  }
   // Noise larger than the feature size cannot be resolved: the user should be told.
   {
     auto plate = Smooth(MakeCloud(NoisyPlate()));
