@@ -196,7 +196,8 @@ Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
        << " sample=" << r.Sample.size() << " tris=" << r.Surface.Triangles.size()
        << " t=" << r.Times.ClassificationSeconds << "/" << r.Times.SurfaceSeconds << "/"
        << r.Times.SmoothingSeconds << " mb=" << std::lround(stagePeak[0]) << "/"
-       << std::lround(stagePeak[1]) << "/" << std::lround(stagePeak[2]);
+       << std::lround(stagePeak[1]) << "/" << std::lround(stagePeak[2])
+       << " unresolved=" << r.Smoothed.Unresolved.Share << " warnings=" << r.Warnings.size();
   out.Note = note.str();
   return out;
 }

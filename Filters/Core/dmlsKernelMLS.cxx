@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
 #include <numeric>
 #include <queue>
+#include <string>
 
 namespace dmls
 {
@@ -427,6 +429,109 @@ void MeasureMovement(const std::vector<Vec3>& points,
     {});
 }
 
+std::string FormatPercent(double share)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.2g %%", 100.0 * share);
+  return text;
+}
+
+double BoxDiagonal(const std::vector<Vec3>& points)
+{
+  Vec3 low = points.front(), high = points.front();
+  for (const Vec3& p : points)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      low[a] = std::min(low[a], p[a]);
+      high[a] = std::max(high[a], p[a]);
+    }
+  }
+  return Distance(low, high);
+}
+
+/**
+ * Share of the oriented points that have an oppositely facing point of the
+ * smoothed surface closer than twice their noise: there the noise exceeds the
+ * feature (the two sides of a part thinner than the noise, or a body smaller
+ * than it) and the smoothing cannot resolve it. The noise of a point is the
+ * robust scale of how far its 32 nearest oriented points moved. At most about
+ * 20,000 evenly strided points are probed, so the cost stays small.
+ */
+UnresolvedNoise MeasureUnresolvedNoise(const std::vector<std::uint32_t>& nodes,
+  const std::vector<Vec3>& nodePositions,
+  const KdTree& tree,
+  const std::vector<Vec3>& normals,
+  const std::vector<Vec3>& inputPositions,
+  int threads)
+{
+  UnresolvedNoise measured;
+  const std::size_t m = nodes.size();
+  constexpr std::size_t neighborCount = 32;
+  if (m <= neighborCount)
+  {
+    return measured;
+  }
+  const std::size_t stride = std::max<std::size_t>(1, m / 20000);
+  const std::size_t probes = (m + stride - 1) / stride;
+  std::vector<std::uint8_t> unresolved(probes, 0);
+  std::vector<double> noise(probes, 0.0);
+  ParallelFor(probes,
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::pair<double, KdTree::Index>> nearest;
+      std::vector<KdTree::Index> within;
+      std::vector<double> moved;
+      for (std::size_t p = begin; p < end; ++p)
+      {
+        const std::size_t a = p * stride;
+        const Vec3& normal = normals[nodes[a]];
+        tree.KNearest(nodePositions[a], neighborCount, nearest);
+        moved.clear();
+        for (const auto& hit : nearest)
+        {
+          const std::uint32_t j = nodes[hit.second];
+          moved.push_back(Distance(inputPositions[j], nodePositions[hit.second]));
+        }
+        noise[p] = 1.4826 * Median(moved);
+        const double reach = 2.0 * noise[p];
+        // The other side of a thin part lies behind the point, mostly along
+        // the normal, and faces back; a flipped neighbour on the same sheet
+        // lies beside it.
+        auto facesBack = [&](KdTree::Index b)
+        {
+          const Vec3 offset = nodePositions[b] - nodePositions[a];
+          return Dot(normals[nodes[b]], normal) < -0.5 && -Dot(offset, normal) > 0.5 * Norm(offset);
+        };
+        bool found = false;
+        for (const auto& hit : nearest)
+        {
+          if (hit.first < reach * reach && facesBack(hit.second))
+          {
+            found = true;
+            break;
+          }
+        }
+        if (!found && !nearest.empty() && nearest.back().first < reach * reach)
+        {
+          tree.WithinRadius(nodePositions[a], reach, within);
+          found = std::any_of(within.begin(), within.end(), facesBack);
+        }
+        unresolved[p] = found ? 1 : 0;
+      }
+    },
+    {});
+  std::size_t count = 0;
+  for (std::uint8_t u : unresolved)
+  {
+    count += u;
+  }
+  measured.Share = static_cast<double>(count) / static_cast<double>(probes);
+  measured.Noise = Median(noise);
+  return measured;
+}
+
 } // namespace
 
 void MlsParameters::Validate() const
@@ -786,6 +891,18 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     const KdTree nodeTree(nodePositions);
     const std::vector<std::uint8_t> flipped = OrientAlongSpanningTree(
       nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
+    result.Unresolved = MeasureUnresolvedNoise(
+      nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads);
+    if (result.Unresolved.Share > UnresolvedNoise::WarningShare)
+    {
+      const double diagonal = BoxDiagonal(points);
+      result.Warnings.push_back("the noise (about " +
+        FormatPercent(diagonal > 0.0 ? result.Unresolved.Noise / diagonal : 0.0) +
+        " of the bounding-box diagonal) is larger than the features of the surface: " +
+        FormatPercent(result.Unresolved.Share) +
+        " of the smoothed points have an opposite side of the surface within two noise widths; "
+        "parts thinner and details smaller than the noise are not resolved");
+    }
     if (parameters.RemoveFloatingPoints)
     {
       for (std::size_t a = 0; a < nodes.size(); ++a)

@@ -87,6 +87,23 @@ struct MlsParameters
   void Validate() const;
 };
 
+/** How much of the smoothed surface the noise leaves unresolved. */
+struct UnresolvedNoise
+{
+  /** Above this share of the points the result carries a warning. */
+  static constexpr double WarningShare = 0.35;
+  /**
+   * Share of the oriented points with an oppositely facing smoothed point
+   * behind them, within twice their noise. Measured: at most 17 % on six
+   * closed models (20,000 points, noise 0.25-1 % of the diagonal), 25 % on
+   * 100,000 dragon points at 1 %, 0 % on a raw range scan; 47 % on a ball of
+   * half the noise's radius, 76 % on a needle of 0.4 times it.
+   */
+  double Share = 0.0;
+  /** Median noise of the probed points (robust scale of their movement), in the points' units. */
+  double Noise = 0.0;
+};
+
 struct MlsResult
 {
   /** Per point: position after projection (the input position when not projected). */
@@ -102,6 +119,8 @@ struct MlsResult
   /** 1 when the point is a vertex of the preliminary surface. */
   std::vector<std::uint8_t> OnSurface;
   std::size_t OutlierCount = 0;
+  /** Measured where the normals could be oriented (the inside directions were given). */
+  UnresolvedNoise Unresolved;
   WarningList Warnings;
 };
 

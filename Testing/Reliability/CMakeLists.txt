@@ -12,12 +12,4 @@ add_test(NAME reliability.soak COMMAND TestSoak)
 add_test(NAME reliability.input_kinds COMMAND TestInputKinds)
 set_tests_properties(reliability.soak reliability.input_kinds PROPERTIES LABELS "reliability"
   TIMEOUT 900)
-# KNOWN BUGS, expected to pass once fixed, then enable it (see KnownBugs() in
-# TestInputKinds.cxx): a 100x denser patch gets the rest of the surface removed
-# with the default SparseSampleFactor; noise larger than the feature size gives
-# no warning.
-add_test(NAME reliability.input_kinds.known_bugs COMMAND TestInputKinds --known-bugs)
-set_tests_properties(reliability.input_kinds.known_bugs PROPERTIES
-  LABELS "reliability;known-bug" TIMEOUT 900 DISABLED TRUE)
-
 add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../Fuzz" "${CMAKE_CURRENT_BINARY_DIR}/Fuzz")
