@@ -300,6 +300,29 @@ def test_pipeline(scan, count):
         simple.Delete(proxy)
 
 
+def test_multiblock(scan, sphere):
+    """A multiblock of two clouds: each block is smoothed on its own, as if alone."""
+    group = simple.GroupDatasets(Input=[scan, sphere])
+    whole = simple.DelaunayMLSSmoothing(Input=group)
+    whole.UpdatePipeline()
+    result = simple.servermanager.Fetch(whole)
+    blocks = [result.GetBlock(b) for b in range(result.GetNumberOfBlocks())] \
+        if result.IsA("vtkMultiBlockDataSet") else []
+    checker.check(len(blocks) == 2, "multiblock input: a multiblock output of 2 blocks (%s, %d)"
+                  % (result.GetClassName(), len(blocks)))
+    for block, source in zip(blocks, (scan, sphere)):
+        alone = simple.DelaunayMLSSmoothing(Input=source)
+        alone.UpdatePipeline()
+        expected = output(alone, 0)
+        same = block is not None and block.GetNumberOfPoints() == expected.GetNumberOfPoints() and \
+            np.array_equal(dmls_testing.points_of(block), dmls_testing.points_of(expected))
+        checker.check(same, "multiblock input: a block's smoothed points equal its cloud smoothed alone (%s vs %d)"
+                      % (block.GetNumberOfPoints() if block is not None else None, expected.GetNumberOfPoints()))
+        simple.Delete(alone)
+    simple.Delete(whole)
+    simple.Delete(group)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--plugin", required=True, help="DelaunayMLSPlugin.so")
@@ -337,6 +360,7 @@ def main():
     test_all_in_one(scan, scan_count)
     test_stages_non_defaults(sphere, len(points))
     test_pipeline(scan, scan_count)
+    test_multiblock(scan, sphere)
     checker.finish()
 
 
