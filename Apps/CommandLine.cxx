@@ -374,8 +374,8 @@ const std::vector<Group>& Groups()
         { "--minimum-component-fraction",
           nullptr,
           "F",
-          "drop surface pieces with fewer vertices than F times the largest piece, 0 = off; in "
-          "[0, 1]",
+          "drop surface pieces with fewer vertices than F times the largest piece and edges over "
+          "twice as long, 0 = off; in [0, 1]",
           "MinimumComponentFraction",
           [](Filter* f) { return Shown(f->GetMinimumComponentFraction()); },
           [](const std::string& o, const std::string& v, Filter* f, Settings&)

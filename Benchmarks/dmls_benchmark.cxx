@@ -86,6 +86,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "cocone", [](auto& q, double x) { q.Cocone.CoconeAngle = x; } },
       { "edgespacing", [](auto& q, double x) { q.Cocone.EdgeSpacingFactor = x; } },
       { "component", [](auto& q, double x) { q.Cocone.MinimumComponentFraction = x; } },
+      { "componentedge", [](auto& q, double x) { q.Cocone.SparseComponentEdgeFactor = x; } },
       { "sparsesample", [](auto& q, double x) { q.Cocone.SparseSampleFactor = x; } },
       { "sparseneighbors",
         [](auto& q, double x) { q.Cocone.SparseSampleNeighbors = static_cast<int>(x); } },

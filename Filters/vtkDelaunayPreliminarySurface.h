@@ -74,8 +74,9 @@ public:
    * to a dense one keeps its points) are left out (default 3, 0 = off);
    * triangles with an edge longer than EdgeSpacingFactor times the smaller
    * spacing of its ends are dropped (default 3, 0 = off); pieces with fewer
-   * vertices than MinimumComponentFraction of the largest are dropped
-   * (default 0.05, 0 = off).
+   * vertices than MinimumComponentFraction of the largest and a median edge
+   * over twice the largest's are dropped (default 0.05, 0 = off): pieces of
+   * outliers are sparse, a separate tree or small object is not.
    */
   vtkSetMacro(SparseSampleFactor, double);
   vtkGetMacro(SparseSampleFactor, double);

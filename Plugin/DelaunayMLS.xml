@@ -83,7 +83,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumComponentFraction" command="SetMinimumComponentFraction" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Drop connected pieces of the preliminary surface with fewer vertices than this share of the largest piece (default 0.05; 0 = off). Lower it when the cloud holds several objects of very different sizes.</Documentation>
+        <Documentation>Drop connected pieces of the preliminary surface with fewer vertices than this share of the largest piece whose median edge is more than twice the largest piece's (default 0.05; 0 = off): pieces made of outliers are sparse, while separate objects sampled like the rest (trees, small objects beside a large one) are kept.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ManifoldSurface" command="SetManifoldSurface" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
@@ -290,7 +290,7 @@ All Points to reconstruct a surface from already smoothed points (the paper's Fi
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinimumComponentFraction" command="SetMinimumComponentFraction" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Drop connected pieces of the preliminary surface with fewer vertices than this share of the largest piece (default 0.05; 0 = off). Lower it when the cloud holds several objects of very different sizes.</Documentation>
+        <Documentation>Drop connected pieces of the preliminary surface with fewer vertices than this share of the largest piece whose median edge is more than twice the largest piece's (default 0.05; 0 = off): pieces made of outliers are sparse, while separate objects sampled like the rest (trees, small objects beside a large one) are kept.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ManifoldSurface" command="SetManifoldSurface" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

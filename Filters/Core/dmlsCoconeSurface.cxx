@@ -52,6 +52,10 @@ void CoconeParameters::Validate() const
   {
     throw InvalidParameterError("MinimumComponentFraction must lie in [0, 1]");
   }
+  if (!(this->SparseComponentEdgeFactor >= 0.0) || !std::isfinite(this->SparseComponentEdgeFactor))
+  {
+    throw InvalidParameterError("SparseComponentEdgeFactor must be a finite number >= 0");
+  }
 }
 
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
@@ -405,10 +409,51 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
       }
     }
     const double minimum = parameters.MinimumComponentFraction * static_cast<double>(largest);
+    // A small piece is dropped only when its edges are long against the largest
+    // piece's: outliers that reached the sample are far apart, while a tree
+    // beside a building or a small object in a room is sampled like the rest.
+    std::vector<std::uint8_t> drop(samplePoints.size(), 0);
+    std::vector<std::vector<double>> edges(samplePoints.size());
+    std::uint32_t largestRoot = 0;
+    for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
+    {
+      if (used[v] && find(v) == v && size[v] == largest)
+      {
+        largestRoot = v;
+        break;
+      }
+    }
+    for (const auto& t : candidates)
+    {
+      const std::uint32_t root = find(t[0]);
+      if (root == largestRoot || static_cast<double>(size[root]) < minimum)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          edges[root].push_back(Distance(samplePoints[t[k]], samplePoints[t[(k + 1) % 3]]));
+        }
+      }
+    }
+    auto medianOf = [](std::vector<double>& values)
+    {
+      std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+      return values[values.size() / 2];
+    };
+    const double reference = medianOf(edges[largestRoot]);
+    for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
+    {
+      if (v != largestRoot && !edges[v].empty())
+      {
+        drop[v] = parameters.SparseComponentEdgeFactor <= 0.0 ||
+            medianOf(edges[v]) > parameters.SparseComponentEdgeFactor * reference
+          ? 1
+          : 0;
+      }
+    }
     std::vector<std::array<std::uint32_t, 3>> kept;
     for (const auto& t : candidates)
     {
-      if (static_cast<double>(size[find(t[0])]) >= minimum)
+      if (!drop[find(t[0])])
       {
         kept.push_back(t);
       }

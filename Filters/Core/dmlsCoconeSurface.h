@@ -39,6 +39,13 @@ struct CoconeParameters
    */
   double MinimumComponentFraction = 0.05;
   /**
+   * ... but only those whose median edge is longer than this multiple of the
+   * largest piece's (0 = every small piece). Measured median-edge ratios:
+   * pieces of outliers 2.5-28, separate trees and roofs of an aerial scan
+   * 0.9-1.8.
+   */
+  double SparseComponentEdgeFactor = 2.0;
+  /**
    * Leave out of the triangulation sample points whose mean neighbour distance
    * (within the sample) exceeds this multiple of a local reference spacing
    * (0 = off): an outlier on an inner big ball is sparse next to the surface

@@ -274,6 +274,25 @@ delaunaymls_cli_test(cloud.warning-one-line ARGS "${_cli_data}/plane.xyz" -o out
   THEN points out.ply 225)
 
 # ---------------------------------------------------------------------------
+# An aerial LiDAR scene (Debian's libcgal-demo b9.ply, 22,300 points: ground,
+# buildings, trees): an open surface of several pieces. The trees and the roofs
+# cut by the scene's border are pieces of their own, far smaller than the
+# ground; they are sampled like it and must be kept (measured: 96 removed;
+# dropping every small piece removed 1,822, 8 %).
+
+set(_cli_aerial "${DELAUNAYMLS_TEST_DATA}/meshes/b9.ply")
+if (EXISTS "${_cli_aerial}")
+  delaunaymls_cli_test(aerial.ply ARGS "${_cli_aerial}" -o out.ply --outliers outliers.ply
+    DIR aerial SETUP cli_aerial STDOUT_HAS "points read:          22300")
+  delaunaymls_cli_assert(aerial.keeps-99-percent aerial cli_aerial points-between out.ply 22077
+    22300)
+  delaunaymls_cli_assert(aerial.every-point-once aerial cli_aerial covers "${_cli_aerial}" out.ply
+    outliers.ply)
+else ()
+  message(STATUS "DelaunayMLS: ${_cli_aerial} not found, the cli.aerial tests are left out")
+endif ()
+
+# ---------------------------------------------------------------------------
 # Runs on the raw bunny scan
 
 if (EXISTS "${_cli_bunny}")
