@@ -198,6 +198,8 @@ Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
        << " t=" << r.Times.ClassificationSeconds << "/" << r.Times.SurfaceSeconds << "/"
        << r.Times.SmoothingSeconds << " mb=" << std::lround(stagePeak[0]) << "/"
        << std::lround(stagePeak[1]) << "/" << std::lround(stagePeak[2])
+       << " classify=" << r.Balls.SpacingSeconds << "/" << r.Balls.DelaunaySeconds << "/"
+       << r.Balls.BallsSeconds << "/" << r.Balls.LabelSeconds
        << " unresolved=" << r.Smoothed.Unresolved.Share << " warnings=" << r.Warnings.size();
   out.Note = note.str();
   return out;

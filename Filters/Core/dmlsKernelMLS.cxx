@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 #include <queue>
 #include <string>
@@ -205,54 +206,98 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
       }
     },
     {});
-  // Symmetric adjacency (k-nearest is not), as compressed rows.
-  std::vector<std::size_t> offset(m + 1, 0);
+  // Maximum spanning forest of the k-nearest graph weighted by |cos| between
+  // normals (Kruskal). Edges are ordered by weight, ties by their ends, so the
+  // forest does not depend on the thread count.
+  struct Edge
+  {
+    double Weight;
+    std::uint32_t A, B;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(m * k);
   for (std::size_t a = 0; a < m; ++a)
   {
-    for (std::size_t t = 0; t < k; ++t)
-    {
-      ++offset[a + 1];
-      ++offset[nearest[a * k + t] + 1];
-    }
-  }
-  for (std::size_t a = 0; a < m; ++a)
-  {
-    offset[a + 1] += offset[a];
-  }
-  std::vector<std::uint32_t> adjacent(offset[m]);
-  std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
-  for (std::size_t a = 0; a < m; ++a)
-  {
+    const Vec3& na = normals[nodes[a]];
     for (std::size_t t = 0; t < k; ++t)
     {
       const std::uint32_t b = nearest[a * k + t];
-      adjacent[fill[a]++] = b;
-      adjacent[fill[b]++] = static_cast<std::uint32_t>(a);
+      if (b != a)
+      {
+        edges.push_back({ std::abs(Dot(na, normals[nodes[b]])),
+          static_cast<std::uint32_t>(std::min<std::size_t>(a, b)),
+          static_cast<std::uint32_t>(std::max<std::size_t>(a, b)) });
+      }
     }
   }
-
+  std::sort(edges.begin(),
+    edges.end(),
+    [](const Edge& x, const Edge& y)
+    {
+      if (x.Weight != y.Weight)
+      {
+        return x.Weight > y.Weight;
+      }
+      return x.A != y.A ? x.A < y.A : x.B < y.B;
+    });
+  std::vector<std::uint32_t> forest(m), pieceOf(m);
+  std::iota(forest.begin(), forest.end(), 0u);
+  std::iota(pieceOf.begin(), pieceOf.end(), 0u);
+  auto find = [](std::vector<std::uint32_t>& parent, std::uint32_t x)
+  {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
   // The tree is cut into pieces where it has to cross a bend (sharp edges, thin
   // parts, unreliable normals): each piece is voted on separately, so a wrong
   // sign cannot travel far. Measured: lower cuts flip more normals (README).
   constexpr double cut = 0.95;
-  std::vector<std::int8_t> sign(m, 0);
-  std::vector<std::uint32_t> piece(m, 0);
-  std::uint32_t pieces = 0;
-  // (parallelism, (-to, from)): the most parallel edge first, ties by index.
-  using Edge = std::pair<double, std::pair<std::int64_t, std::uint32_t>>;
-  std::priority_queue<Edge> heap;
-  auto offerEdges = [&](std::uint32_t a)
+  std::vector<std::size_t> treeOffset(m + 1, 0);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> treeEdges;
+  treeEdges.reserve(m);
+  for (std::size_t e = 0; e < edges.size(); ++e)
   {
-    const Vec3& na = normals[nodes[a]];
-    for (std::size_t e = offset[a]; e < offset[a + 1]; ++e)
+    if (e > 0 && edges[e].A == edges[e - 1].A && edges[e].B == edges[e - 1].B)
     {
-      const std::uint32_t b = adjacent[e];
-      if (sign[b] == 0)
-      {
-        heap.push({ std::abs(Dot(na, normals[nodes[b]])), { -static_cast<std::int64_t>(b), a } });
-      }
+      continue; // the same pair, found from both ends
     }
-  };
+    const std::uint32_t ra = find(forest, edges[e].A), rb = find(forest, edges[e].B);
+    if (ra == rb)
+    {
+      continue;
+    }
+    forest[std::max(ra, rb)] = std::min(ra, rb);
+    treeEdges.emplace_back(edges[e].A, edges[e].B);
+    ++treeOffset[edges[e].A + 1];
+    ++treeOffset[edges[e].B + 1];
+    if (edges[e].Weight >= cut)
+    {
+      const std::uint32_t pa = find(pieceOf, edges[e].A), pb = find(pieceOf, edges[e].B);
+      pieceOf[std::max(pa, pb)] = std::min(pa, pb);
+    }
+  }
+  for (std::size_t a = 0; a < m; ++a)
+  {
+    treeOffset[a + 1] += treeOffset[a];
+  }
+  std::vector<std::uint32_t> treeAdjacent(treeOffset[m]);
+  {
+    std::vector<std::size_t> fill(treeOffset.begin(), treeOffset.end() - 1);
+    for (const auto& te : treeEdges)
+    {
+      treeAdjacent[fill[te.first]++] = te.second;
+      treeAdjacent[fill[te.second]++] = te.first;
+    }
+  }
+  // Signs along the tree from the lowest index of each tree; pieces numbered.
+  std::vector<std::int8_t> sign(m, 0);
+  std::vector<std::uint32_t> piece(m, 0), pieceNumber(m, std::numeric_limits<std::uint32_t>::max());
+  std::uint32_t pieces = 0;
+  std::vector<std::uint32_t> stack;
   for (std::uint32_t root = 0; root < m; ++root)
   {
     if (sign[root] != 0)
@@ -260,23 +305,31 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
       continue;
     }
     sign[root] = 1;
-    piece[root] = pieces++;
-    offerEdges(root);
-    while (!heap.empty())
+    stack.push_back(root);
+    while (!stack.empty())
     {
-      const Edge top = heap.top();
-      heap.pop();
-      const auto to = static_cast<std::uint32_t>(-top.second.first);
-      if (sign[to] != 0)
+      const std::uint32_t from = stack.back();
+      stack.pop_back();
+      for (std::size_t e = treeOffset[from]; e < treeOffset[from + 1]; ++e)
       {
-        continue;
+        const std::uint32_t to = treeAdjacent[e];
+        if (sign[to] == 0)
+        {
+          const bool agree = Dot(normals[nodes[from]], normals[nodes[to]]) >= 0.0;
+          sign[to] = static_cast<std::int8_t>(agree ? sign[from] : -sign[from]);
+          stack.push_back(to);
+        }
       }
-      const std::uint32_t from = top.second.second;
-      const bool agree = Dot(normals[nodes[from]], normals[nodes[to]]) >= 0.0;
-      sign[to] = static_cast<std::int8_t>(agree ? sign[from] : -sign[from]);
-      piece[to] = top.first >= cut ? piece[from] : pieces++;
-      offerEdges(to);
     }
+  }
+  for (std::uint32_t a = 0; a < m; ++a)
+  {
+    std::uint32_t& number = pieceNumber[find(pieceOf, a)];
+    if (number == std::numeric_limits<std::uint32_t>::max())
+    {
+      number = pieces++;
+    }
+    piece[a] = number;
   }
   std::vector<double> vote(pieces, 0.0);
   for (std::size_t a = 0; a < m; ++a)
@@ -455,8 +508,9 @@ double BoxDiagonal(const std::vector<Vec3>& points)
  * smoothed surface closer than twice their noise: there the noise exceeds the
  * feature (the two sides of a part thinner than the noise, or a body smaller
  * than it) and the smoothing cannot resolve it. The noise of a point is the
- * robust scale of how far its 32 nearest oriented points moved. At most about
- * 20,000 evenly strided points are probed, so the cost stays small.
+ * robust scale of how far its 32 nearest oriented points moved. Between 5,000
+ * and 10,000 evenly strided points are probed: the share is known to about a
+ * percent, at a small cost.
  */
 UnresolvedNoise MeasureUnresolvedNoise(const std::vector<std::uint32_t>& nodes,
   const std::vector<Vec3>& nodePositions,
@@ -472,7 +526,7 @@ UnresolvedNoise MeasureUnresolvedNoise(const std::vector<std::uint32_t>& nodes,
   {
     return measured;
   }
-  const std::size_t stride = std::max<std::size_t>(1, m / 20000);
+  const std::size_t stride = std::max<std::size_t>(1, m / 5000);
   const std::size_t probes = (m + stride - 1) / stride;
   std::vector<std::uint8_t> unresolved(probes, 0);
   std::vector<double> noise(probes, 0.0);
