@@ -694,6 +694,7 @@ struct Arguments
   dmls::PipelineParameters Parameters() const
   {
     dmls::PipelineParameters parameters;
+    parameters.Classifier.KeepBalls = false; // as the filters run without a balls output
     for (const auto& kv : this->Settings)
     {
       SetParameter(parameters, kv.first, kv.second);

@@ -56,6 +56,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Classifier.OutlierSpacingFactor = this->OutlierSpacingFactor;
   parameters.Classifier.Labeling = static_cast<dmls::LabelingMethod>(this->Labeling != 0);
   parameters.Classifier.Threads = this->NumberOfThreads;
+  parameters.Classifier.KeepBalls = this->GenerateBalls;
   parameters.Side = static_cast<dmls::SampleSide>(this->SampleSide != 0);
   parameters.Cocone.CoconeAngle = this->CoconeAngle;
   parameters.Cocone.MaximumEdgeFactor = this->MaximumEdgeFactor;

@@ -88,8 +88,10 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
       }
       else
       {
-        labels = dmls::ClassifyBigBalls(
-          cloud.Points, dmls::ClassifierParameters{}, conversion::Progress(this, 0.0, 0.5));
+        dmls::ClassifierParameters defaults;
+        defaults.KeepBalls = false; // only the labels and inside directions are used
+        labels =
+          dmls::ClassifyBigBalls(cloud.Points, defaults, conversion::Progress(this, 0.0, 0.5));
         conversion::Warn(this, labels.Warnings);
         if (outward.empty())
         {

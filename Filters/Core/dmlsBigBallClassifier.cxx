@@ -425,7 +425,10 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   Report(progress, 0.9);
   result.LabelSeconds = lap();
 
-  result.Balls.reserve(cellCount);
+  if (parameters.KeepBalls)
+  {
+    result.Balls.reserve(cellCount);
+  }
   for (std::size_t c = 0; c < cellCount; ++c)
   {
     if (!usable[c])
@@ -479,7 +482,10 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
         }
       }
     }
-    result.Balls.push_back(ball);
+    if (parameters.KeepBalls)
+    {
+      result.Balls.push_back(ball);
+    }
   }
   for (Vec3& direction : result.InsideDirection)
   {

@@ -53,6 +53,11 @@ struct ClassifierParameters
    */
   bool TraverseSparseCells = true;
   double OutlierSpacingFactor = 3.0;
+  /**
+   * Fill Classification::Balls. About 6.5 balls per point: when only the
+   * labels are needed, off saves their memory (56 bytes each) and time.
+   */
+  bool KeepBalls = true;
   int Threads = 0;
 
   /** Throws InvalidParameterError for values that make the method meaningless. */
@@ -75,7 +80,10 @@ struct Classification
   std::vector<PointLabel> Labels;
   /** Per point: unit vector pointing towards the inner side (zero when unknown). */
   std::vector<Vec3> InsideDirection;
-  /** Finite, usable Delaunay balls, in a canonical order (sorted by vertex ids). */
+  /**
+   * Finite, usable Delaunay balls, in a canonical order (sorted by vertex ids);
+   * empty unless ClassifierParameters::KeepBalls.
+   */
   std::vector<DelaunayBall> Balls;
   std::size_t SmallCount = 0, OuterCount = 0, InnerCount = 0, DegenerateCount = 0;
   std::size_t SeedCount = 0;
