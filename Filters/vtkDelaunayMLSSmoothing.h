@@ -344,7 +344,10 @@ public:
   ///@}
 
   ///@{
-  /** Threads for the per-point stages; 0 (default) uses every core. */
+  /**
+   * Threads for the per-point stages and (with TBB) the Delaunay insertion;
+   * 0 (default) uses every core.
+   */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
   ///@}

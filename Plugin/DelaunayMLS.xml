@@ -159,7 +159,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Threads for the per-point stages (0 = every core, default). The result does not depend on it.</Documentation>
+        <Documentation>Threads for the per-point stages and the Delaunay insertion (0 = every core, default). The result does not depend on it.</Documentation>
       </IntVectorProperty>
 
       <PropertyGroup label="Big Delaunay Balls">

@@ -12,5 +12,14 @@ add_library(DelaunayMLSCore OBJECT
   dmlsPreparedCloud.cxx)
 target_include_directories(DelaunayMLSCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(DelaunayMLSCore PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads)
+# With TBB, CGAL inserts the points of the Delaunay triangulations on all cores.
+find_package(TBB CONFIG QUIET)
+if (TBB_FOUND)
+  target_link_libraries(DelaunayMLSCore PUBLIC TBB::tbb TBB::tbbmalloc)
+  target_compile_definitions(DelaunayMLSCore PUBLIC CGAL_LINKED_WITH_TBB NOMINMAX)
+  message(STATUS "DelaunayMLS: TBB ${TBB_VERSION}: parallel Delaunay insertion")
+else ()
+  message(STATUS "DelaunayMLS: TBB not found: sequential Delaunay insertion")
+endif ()
 # CGAL's exact constructions are only used on near-flat cells; keep the build lean.
 target_compile_definitions(DelaunayMLSCore PUBLIC CGAL_DISABLE_ROUNDING_MATH_CHECK)

@@ -117,7 +117,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   }
 
   cgal::Delaunay triangulation;
-  cgal::Triangulate(points, triangulation, SubRange(progress, 0.15, 0.55));
+  cgal::Triangulate(points, triangulation, parameters.Threads, SubRange(progress, 0.15, 0.55));
   Report(progress, 0.55);
   result.DelaunaySeconds = lap();
   if (triangulation.dimension() < 3)

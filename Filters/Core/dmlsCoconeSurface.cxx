@@ -130,7 +130,7 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     return surface;
   }
   cgal::Delaunay triangulation;
-  cgal::Triangulate(samplePoints, triangulation, SubRange(progress, 0.05, 0.4));
+  cgal::Triangulate(samplePoints, triangulation, parameters.Threads, SubRange(progress, 0.05, 0.4));
   if (triangulation.dimension() < 3)
   {
     surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");

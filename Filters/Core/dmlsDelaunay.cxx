@@ -2,11 +2,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dmlsDelaunay.h"
 
+#include "dmlsParallel.h"
+
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_arena.h>
+#endif
 
 #include <algorithm>
 #include <utility>
@@ -17,6 +23,7 @@ namespace cgal
 {
 void Triangulate(const std::vector<Vec3>& points,
   Delaunay& triangulation,
+  int threads,
   const ProgressCallback& progress)
 {
   std::vector<Point> cgalPoints;
@@ -37,6 +44,49 @@ void Triangulate(const std::vector<Vec3>& points,
     CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::Pointer_property_map<Point>::const_type>;
   const std::vector<Point>& sorted = cgalPoints;
   CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(sorted)));
+#ifdef CGAL_LINKED_WITH_TBB
+  const int threadCount = ResolveThreadCount(threads);
+  constexpr std::size_t parallelFrom = 20000;
+  if (threadCount > 1 && points.size() >= parallelFrom)
+  {
+    CGAL::Bbox_3 box = cgalPoints.front().bbox();
+    for (const Point& p : cgalPoints)
+    {
+      box += p.bbox();
+    }
+    Delaunay::Lock_data_structure locks(box, 50);
+    // The grid lives only here: detach it however the insertion ends.
+    struct Detach
+    {
+      Delaunay& Triangulation;
+      ~Detach() { this->Triangulation.set_lock_data_structure(nullptr); }
+    } detach{ triangulation };
+    triangulation.set_lock_data_structure(&locks);
+    tbb::task_arena arena(threadCount);
+    // Chunks of the spatial order (rounds of growing size over the whole
+    // box), each inserted by CGAL's parallel range insertion: progress and
+    // abort between chunks.
+    constexpr std::size_t chunks = 8;
+    std::vector<std::pair<Point, std::uint32_t>> chunk;
+    for (std::size_t c = 0; c < chunks; ++c)
+    {
+      const std::size_t begin = order.size() * c / chunks, end = order.size() * (c + 1) / chunks;
+      chunk.clear();
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        chunk.emplace_back(cgalPoints[order[k]], static_cast<std::uint32_t>(order[k]));
+      }
+      arena.execute([&] { triangulation.insert(chunk.begin(), chunk.end()); });
+      if (progress && !progress(static_cast<double>(end) / order.size()))
+      {
+        throw AbortedError();
+      }
+    }
+    return;
+  }
+#else
+  (void)threads;
+#endif
   Delaunay::Cell_handle hint;
   for (std::size_t k = 0; k < order.size(); ++k)
   {

@@ -25,16 +25,30 @@ namespace cgal
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
 using CellBase = CGAL::Triangulation_cell_base_with_info_3<std::int64_t, Kernel>;
+#ifdef CGAL_LINKED_WITH_TBB
+// Both cores insert points (CGAL's lock grid); the triangulation is unique, and
+// every use of it below is independent of CGAL's storage order, so the result
+// does not depend on the thread count.
+using DataStructure =
+  CGAL::Triangulation_data_structure_3<VertexBase, CellBase, CGAL::Parallel_tag>;
+using Delaunay = CGAL::Delaunay_triangulation_3<Kernel,
+  DataStructure,
+  CGAL::Default,
+  CGAL::Spatial_lock_grid_3<CGAL::Tag_priority_blocking>>;
+#else
 using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
 using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
+#endif
 using Point = Kernel::Point_3;
 
 /**
- * Triangulate `points` (vertex info = point index), reporting progress in
- * [0,1] every few thousand insertions; throws AbortedError when asked to stop.
+ * Triangulate `points` (vertex info = point index) on `threads` threads (0 =
+ * all), reporting progress in [0,1] every few thousand insertions (after each
+ * eighth in parallel); throws AbortedError when asked to stop.
  */
 void Triangulate(const std::vector<Vec3>& points,
   Delaunay& triangulation,
+  int threads,
   const ProgressCallback& progress = {});
 
 /** Number the finite cells in a canonical order (by sorted vertex ids); returns their handles. */
