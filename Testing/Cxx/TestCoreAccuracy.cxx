@@ -209,6 +209,26 @@ int main(int argc, char* argv[])
       floatingOne == floatingTwo,
       1);
   }
+  {
+    // From 20,000 points on, the Delaunay insertion runs on several threads
+    // (with TBB): the output must still not depend on the thread count.
+    const dmlsbench::GroundTruth truth(folder + "/bunny00.off");
+    dmlsbench::CaseSpec spec;
+    spec.Samples = 30000;
+    spec.NoiseFraction = 0.005;
+    spec.UniformOutliers = 0.02;
+    spec.Seed = 5;
+    const dmlsbench::NoisyCase large = truth.Make(spec);
+    std::vector<dmls::Vec3> oneThread, twoThreads;
+    const Measure m = RunDelaunayMLS(truth, large, 1, &oneThread);
+    RunDelaunayMLS(truth, large, 2, &twoThreads);
+    Check(oneThread == twoThreads,
+      "bunny00 30K: 1 and 2 threads (parallel Delaunay insertion) give identical output",
+      oneThread == twoThreads,
+      1);
+    // Measured: 0.38 with 2 % uniform outliers.
+    Check(m.Ratio <= 0.5, "bunny00 30K with outliers: RMS ratio", m.Ratio, 0.5);
+  }
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;
 }
