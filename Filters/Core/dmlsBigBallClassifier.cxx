@@ -60,6 +60,19 @@ std::vector<double> MeanNeighborDistances(const std::vector<Vec3>& points,
   int threads,
   const ProgressCallback& progress)
 {
+  if (points.size() < 2)
+  {
+    return std::vector<double>(points.size(), 0.0);
+  }
+  return MeanNeighborDistances(KdTree(points), points, k, threads, progress);
+}
+
+std::vector<double> MeanNeighborDistances(const KdTree& tree,
+  const std::vector<Vec3>& points,
+  int k,
+  int threads,
+  const ProgressCallback& progress)
+{
   std::vector<double> spacing(points.size(), 0.0);
   if (points.size() < 2)
   {
@@ -67,7 +80,6 @@ std::vector<double> MeanNeighborDistances(const std::vector<Vec3>& points,
   }
   const std::size_t kEff =
     std::min<std::size_t>(static_cast<std::size_t>(std::max(1, k)), points.size() - 1);
-  const KdTree tree(points);
   ParallelFor(
     points.size(),
     threads,

@@ -18,6 +18,8 @@
 
 namespace dmls
 {
+class KdTree;
+
 enum class BigBallRule : std::uint8_t
 {
   AllVertices = 0, // R > rho * lambda(p) for every vertex p (the paper's wording)
@@ -104,6 +106,12 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
 
 /** Mean distance from each point to its k nearest other points (k clipped to n-1). */
 std::vector<double> MeanNeighborDistances(const std::vector<Vec3>& points,
+  int k,
+  int threads,
+  const ProgressCallback& progress = {});
+/** The same, searching `tree`, which holds `points`. */
+std::vector<double> MeanNeighborDistances(const KdTree& tree,
+  const std::vector<Vec3>& points,
   int k,
   int threads,
   const ProgressCallback& progress = {});

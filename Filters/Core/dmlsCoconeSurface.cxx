@@ -75,8 +75,9 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>* used = &sample;
   if (parameters.SparseSampleFactor > 0.0 && samplePoints.size() > 5)
   {
-    const std::vector<double> spacing =
-      MeanNeighborDistances(samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.03));
+    const KdTree tree(samplePoints);
+    const std::vector<double> spacing = MeanNeighborDistances(
+      tree, samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.03));
     std::vector<double> limit(spacing.size());
     if (parameters.SparseSampleNeighbors <= 0)
     {
@@ -87,7 +88,6 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     }
     else
     {
-      const KdTree tree(samplePoints);
       const std::size_t k = std::min<std::size_t>(
         static_cast<std::size_t>(parameters.SparseSampleNeighbors), samplePoints.size() - 1);
       ParallelFor(

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -104,6 +106,17 @@ Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
   return m;
 }
 
+/** The measures of a 1-thread run, and whether 2 threads give the same output. */
+std::pair<Measure, bool> RunOnOneAndTwoThreads(const dmlsbench::GroundTruth& truth,
+  const dmlsbench::NoisyCase& c,
+  bool removeFloating = false)
+{
+  std::vector<dmls::Vec3> oneThread, twoThreads;
+  const Measure m = RunDelaunayMLS(truth, c, 1, &oneThread, removeFloating);
+  RunDelaunayMLS(truth, c, 2, &twoThreads, removeFloating);
+  return { m, oneThread == twoThreads };
+}
+
 double KnnRatio(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase& c, int k)
 {
   std::vector<double> xyz;
@@ -136,9 +149,7 @@ int main(int argc, char* argv[])
     spec.NoiseFraction = 0.005;
     spec.Seed = 3;
     const dmlsbench::NoisyCase clean = truth.Make(spec);
-    std::vector<dmls::Vec3> oneThread, twoThreads;
-    const Measure m = RunDelaunayMLS(truth, clean, 1, &oneThread);
-    RunDelaunayMLS(truth, clean, 2, &twoThreads);
+    const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, clean);
     // Measured at 15K points: 0.452 / 0.426 (triceratops / bunny00; 0.49-0.50 before ball
     // spreads had a floor of 20 points); k-NN MLS at its best k (40): 0.425 / 0.43.
     Check(m.Ratio <= 0.5, model + ": noise only, RMS ratio", m.Ratio, 0.5);
@@ -153,10 +164,7 @@ int main(int argc, char* argv[])
       model + ": ratio within 1.15x of the best k-NN MLS (k=10,20,40)",
       m.Ratio,
       1.15 * bestKnn);
-    Check(oneThread == twoThreads,
-      model + ": 1 and 2 threads give identical output",
-      oneThread == twoThreads,
-      1);
+    Check(sameForThreads, model + ": 1 and 2 threads give identical output", sameForThreads, 1);
 
     // Orientation where the noisy band is thicker than the spacing (sigma = 1 %).
     // Measured: 8.2 % and 3.5 % inward (per-point inside directions alone: 19 % and 35 %).
@@ -185,9 +193,7 @@ int main(int argc, char* argv[])
     spec.ClusteredOutliers = 0.01;
     const dmlsbench::NoisyCase clustered = truth.Make(spec);
     const Measure kept = RunDelaunayMLS(truth, clustered, 0);
-    std::vector<dmls::Vec3> floatingOne, floatingTwo;
-    const Measure f = RunDelaunayMLS(truth, clustered, 1, &floatingOne, true);
-    RunDelaunayMLS(truth, clustered, 2, &floatingTwo, true);
+    const auto [f, floatingSameForThreads] = RunOnOneAndTwoThreads(truth, clustered, true);
     std::printf("%s: clustered outliers, defaults: ratio %.3f, clustered surviving %.3f\n",
       model.c_str(),
       kept.Ratio,
@@ -204,9 +210,9 @@ int main(int argc, char* argv[])
       model + ": clustered, RemoveFloatingPoints true points lost",
       f.TrueLost,
       0.02);
-    Check(floatingOne == floatingTwo,
+    Check(floatingSameForThreads,
       model + ": RemoveFloatingPoints, 1 and 2 threads identical",
-      floatingOne == floatingTwo,
+      floatingSameForThreads,
       1);
   }
   {
@@ -219,12 +225,10 @@ int main(int argc, char* argv[])
     spec.UniformOutliers = 0.02;
     spec.Seed = 5;
     const dmlsbench::NoisyCase large = truth.Make(spec);
-    std::vector<dmls::Vec3> oneThread, twoThreads;
-    const Measure m = RunDelaunayMLS(truth, large, 1, &oneThread);
-    RunDelaunayMLS(truth, large, 2, &twoThreads);
-    Check(oneThread == twoThreads,
+    const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, large);
+    Check(sameForThreads,
       "bunny00 30K: 1 and 2 threads (parallel Delaunay insertion) give identical output",
-      oneThread == twoThreads,
+      sameForThreads,
       1);
     // Measured: 0.38 with 2 % uniform outliers.
     Check(m.Ratio <= 0.5, "bunny00 30K with outliers: RMS ratio", m.Ratio, 0.5);
