@@ -105,6 +105,12 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "spreadcap", [](auto& q, double x) { q.Mls.MaximumSpreadSize = static_cast<int>(x); } },
       { "minspread", [](auto& q, double x) { q.Mls.MinimumSpreadSize = static_cast<int>(x); } },
       { "floating", [](auto& q, double x) { q.Mls.RemoveFloatingPoints = x != 0; } },
+      { "threads",
+        [](auto& q, double x)
+        {
+          const int n = static_cast<int>(x);
+          q.Classifier.Threads = q.Cocone.Threads = q.Mls.Threads = n;
+        } },
     };
   const auto it = setters.find(key);
   if (it == setters.end())

@@ -30,6 +30,62 @@ struct PointHash
     return h;
   }
 };
+
+/** Spreads the low 21 bits of `v` to every third bit. */
+std::uint64_t SpreadBits(std::uint64_t v)
+{
+  v &= 0x1fffffull;
+  v = (v | (v << 32)) & 0x1f00000000ffffull;
+  v = (v | (v << 16)) & 0x1f0000ff0000ffull;
+  v = (v | (v << 8)) & 0x100f00f00f00f00full;
+  v = (v | (v << 4)) & 0x10c30c30c30c30c3ull;
+  v = (v | (v << 2)) & 0x1249249249249249ull;
+  return v;
+}
+
+/**
+ * Z-order of the points on a 2^21 grid over their box, ties by position in
+ * `points`. Neighbours in space become neighbours in memory, which every
+ * stage's searches and per-cell loops run faster on; the order depends on
+ * the points alone, so results do not depend on the thread count.
+ */
+std::vector<std::uint32_t> ZOrder(const std::vector<Vec3>& points)
+{
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
+  if (points.empty())
+  {
+    return {};
+  }
+  Vec3 lo = points[0], hi = points[0];
+  for (const Vec3& p : points)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], p[a]);
+      hi[a] = std::max(hi[a], p[a]);
+    }
+  }
+  const double largest = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
+  const double cells = static_cast<double>((1u << 21) - 1);
+  const double toGrid = largest > 0.0 ? cells / largest : 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    std::uint64_t code = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double g = std::min(cells, std::max(0.0, (points[i][a] - lo[a]) * toGrid));
+      code |= SpreadBits(static_cast<std::uint64_t>(g)) << a;
+    }
+    keyed[i] = { code, static_cast<std::uint32_t>(i) };
+  }
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::uint32_t> order(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    order[i] = keyed[i].second;
+  }
+  return order;
+}
 } // namespace
 
 PreparedCloud PrepareCloud(const double* xyz, std::size_t count)
@@ -82,11 +138,29 @@ PreparedCloud PrepareCloud(const double* xyz, std::size_t count)
     const double diagonal = largest > 0.0 ? largest * Norm((1.0 / largest) * extent) : 0.0;
     cloud.Scale = diagonal > 0.0 ? diagonal : 1.0;
   }
-  cloud.Points.resize(unique.size());
   const double inv = 1.0 / cloud.Scale;
-  for (std::size_t i = 0; i < unique.size(); ++i)
+  for (Vec3& p : unique)
   {
-    cloud.Points[i] = inv * (unique[i] - cloud.Origin);
+    p = inv * (p - cloud.Origin);
+  }
+  // Unique points are numbered in Z-order, not in input order.
+  const std::vector<std::uint32_t> order = ZOrder(unique);
+  std::vector<std::int64_t> rank(unique.size());
+  std::vector<std::int64_t> firstInput(unique.size());
+  cloud.Points.resize(unique.size());
+  for (std::size_t r = 0; r < order.size(); ++r)
+  {
+    cloud.Points[r] = unique[order[r]];
+    firstInput[r] = cloud.UniqueToInput[order[r]];
+    rank[order[r]] = static_cast<std::int64_t>(r);
+  }
+  cloud.UniqueToInput.swap(firstInput);
+  for (std::int64_t& u : cloud.InputToUnique)
+  {
+    if (u >= 0)
+    {
+      u = rank[static_cast<std::size_t>(u)];
+    }
   }
   return cloud;
 }

@@ -19,7 +19,11 @@ namespace dmls
 {
 struct PreparedCloud
 {
-  /** Unique finite points in the local frame. */
+  /**
+   * Unique finite points in the local frame, numbered along a Z-order curve
+   * (neighbours in space are neighbours in memory), not in input order: map
+   * with InputToUnique and UniqueToInput.
+   */
   std::vector<Vec3> Points;
   /**
    * For each input point: its unique point, or -1 when a coordinate is not
