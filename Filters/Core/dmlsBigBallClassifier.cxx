@@ -138,7 +138,8 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
       "the Delaunay triangulation is not 3-dimensional: no balls were classified");
     return result;
   }
-  const std::vector<cgal::Delaunay::Cell_handle> cells = cgal::NumberFiniteCells(triangulation);
+  const std::vector<cgal::Delaunay::Cell_handle> cells =
+    cgal::NumberFiniteCells(triangulation, parameters.Threads);
   const std::size_t cellCount = cells.size();
   Report(progress, 0.6);
 

@@ -137,7 +137,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     return surface;
   }
   Report(progress, 0.4);
-  const std::vector<cgal::Delaunay::Cell_handle> cells = cgal::NumberFiniteCells(triangulation);
+  const std::vector<cgal::Delaunay::Cell_handle> cells =
+    cgal::NumberFiniteCells(triangulation, parameters.Threads);
   std::vector<Vec3> centers(cells.size());
   std::vector<std::uint8_t> usable(cells.size(), 0);
   ParallelFor(

@@ -100,7 +100,7 @@ void Triangulate(const std::vector<Vec3>& points,
   }
 }
 
-std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation)
+std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation, int threads)
 {
   // CGAL's spatial sort shuffles with a process-wide random state, so the cell
   // order of two identical runs can differ; sorting by vertex ids makes every
@@ -121,8 +121,12 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation)
     std::sort(key.begin(), key.end());
     keyed.emplace_back(key, cell);
   }
-  std::sort(
-    keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Keys are distinct: no two cells share their four vertices.
+  ParallelSort(
+    keyed.begin(),
+    keyed.end(),
+    [](const auto& a, const auto& b) { return a.first < b.first; },
+    threads);
   std::vector<Delaunay::Cell_handle> cells;
   cells.reserve(keyed.size());
   for (std::size_t i = 0; i < keyed.size(); ++i)

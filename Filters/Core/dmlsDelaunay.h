@@ -51,8 +51,11 @@ void Triangulate(const std::vector<Vec3>& points,
   int threads,
   const ProgressCallback& progress = {});
 
-/** Number the finite cells in a canonical order (by sorted vertex ids); returns their handles. */
-std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation);
+/**
+ * Number the finite cells in a canonical order (by sorted vertex ids), sorting
+ * on up to `threads` threads; returns their handles.
+ */
+std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation, int threads);
 
 /**
  * Circumcentre of a finite cell, recomputed with exact arithmetic when the cell

@@ -180,6 +180,14 @@ std::int64_t KdTree::Nearest(const Vec3& query, double* squaredDistance) const
 
 void KdTree::WithinRadius(const Vec3& query, double radius, std::vector<Index>& result) const
 {
+  this->WithinRadiusUnordered(query, radius, result);
+  std::sort(result.begin(), result.end());
+}
+
+void KdTree::WithinRadiusUnordered(const Vec3& query,
+  double radius,
+  std::vector<Index>& result) const
+{
   result.clear();
   if (this->Nodes.empty() || !(radius >= 0.0))
   {
@@ -217,6 +225,5 @@ void KdTree::WithinRadius(const Vec3& query, double radius, std::vector<Index>& 
     stack[top++] = node.Left;
     stack[top++] = node.Right;
   }
-  std::sort(result.begin(), result.end());
 }
 } // namespace dmls

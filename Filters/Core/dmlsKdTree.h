@@ -46,6 +46,9 @@ public:
   /** All indices within `radius` (closed ball), sorted by index. */
   void WithinRadius(const Vec3& query, double radius, std::vector<Index>& result) const;
 
+  /** The same indices in the tree's order, for callers that select or sort them anyway. */
+  void WithinRadiusUnordered(const Vec3& query, double radius, std::vector<Index>& result) const;
+
 private:
   struct Node
   {

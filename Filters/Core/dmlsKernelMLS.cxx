@@ -216,13 +216,20 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
   };
   std::vector<Edge> edges;
   edges.reserve(m * k);
+  auto isNeighbor = [&](std::size_t of, std::size_t other)
+  {
+    const auto begin = nearest.begin() + static_cast<std::ptrdiff_t>(of * k);
+    return std::find(begin, begin + static_cast<std::ptrdiff_t>(k), other) !=
+      begin + static_cast<std::ptrdiff_t>(k);
+  };
   for (std::size_t a = 0; a < m; ++a)
   {
     const Vec3& na = normals[nodes[a]];
     for (std::size_t t = 0; t < k; ++t)
     {
       const std::uint32_t b = nearest[a * k + t];
-      if (b != a)
+      // A pair that are each other's neighbours enters once, from its lower end.
+      if (b != a && (b > a || !isNeighbor(b, a)))
       {
         edges.push_back({ std::abs(Dot(na, normals[nodes[b]])),
           static_cast<std::uint32_t>(std::min<std::size_t>(a, b)),
@@ -230,7 +237,8 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
       }
     }
   }
-  std::sort(edges.begin(),
+  ParallelSort(
+    edges.begin(),
     edges.end(),
     [](const Edge& x, const Edge& y)
     {
@@ -239,7 +247,8 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
         return x.Weight > y.Weight;
       }
       return x.A != y.A ? x.A < y.A : x.B < y.B;
-    });
+    },
+    threads);
   std::vector<std::uint32_t> forest(m), pieceOf(m);
   std::iota(forest.begin(), forest.end(), 0u);
   std::iota(pieceOf.begin(), pieceOf.end(), 0u);
@@ -729,7 +738,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         {
           // Another surface vertex with a larger radius may still reach the
           // point; every such vertex lies within the largest radius.
-          surfaceTree.WithinRadius(points[i], largestRadius, hits);
+          surfaceTree.WithinRadiusUnordered(points[i], largestRadius, hits);
           for (KdTree::Index h : hits)
           {
             const std::uint32_t v = surfaceVertices[h];
@@ -769,7 +778,9 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     {
       std::vector<KdTree::Index> hits;
       std::vector<std::pair<double, KdTree::Index>> nearest;
-      bool crowded = false;
+      const auto cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
+      // Distance to the cap-th nearest point of the last crowded spread (0 = none).
+      double lastReach = 0.0;
       for (std::size_t k = begin; k < end; ++k)
       {
         const std::uint32_t i = keptIndices[k];
@@ -790,11 +801,11 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
         const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
         const double radius = parameters.SpreadScale * result.SpreadRadius[s];
-        const auto cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
         // The cap nearest of the ball (ties by index), in index order like the
-        // ball. Both queries give the same set; a range query and a selection
-        // is cheaper while balls hold a few times the cap, a k-nearest search
-        // beyond, so the last spread decides which one the next uses.
+        // ball. Points are in Z-order, so the last spread's reach is a close
+        // guess of this one's: a range query to a little beyond it (grown
+        // until it holds the cap) and a selection give the cap nearest exactly,
+        // at a fraction of a k-nearest search's cost.
         auto takeNearest = [&]()
         {
           hits.clear();
@@ -804,27 +815,32 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           }
           std::sort(hits.begin(), hits.end());
         };
-        if (cap > 0 && crowded)
+        double reach = cap > 0 && lastReach > 0.0 ? std::min(radius, 1.15 * lastReach) : radius;
+        for (;;)
         {
-          keptTree.KNearest(center, cap, nearest, -1, radius * radius);
+          keptTree.WithinRadiusUnordered(center, reach, hits);
+          if (cap == 0 || hits.size() >= cap || reach >= radius)
+          {
+            break;
+          }
+          reach = std::min(radius, 1.5 * reach);
+        }
+        lastReach = 0.0;
+        if (cap > 0 && hits.size() > cap)
+        {
+          nearest.clear();
+          for (KdTree::Index h : hits)
+          {
+            nearest.emplace_back(SquaredDistance(center, keptPoints[h]), h);
+          }
+          std::nth_element(nearest.begin(), nearest.begin() + (cap - 1), nearest.end());
+          nearest.resize(cap);
+          lastReach = std::sqrt(nearest[cap - 1].first);
           takeNearest();
-          crowded = nearest.size() == cap;
         }
         else
         {
-          keptTree.WithinRadius(center, radius, hits);
-          crowded = cap > 0 && hits.size() > 2 * cap;
-          if (cap > 0 && hits.size() > cap)
-          {
-            nearest.clear();
-            for (KdTree::Index h : hits)
-            {
-              nearest.emplace_back(SquaredDistance(center, keptPoints[h]), h);
-            }
-            std::nth_element(nearest.begin(), nearest.begin() + (cap - 1), nearest.end());
-            nearest.resize(cap);
-            takeNearest();
-          }
+          std::sort(hits.begin(), hits.end());
         }
         const auto floorSize = static_cast<std::size_t>(parameters.MinimumSpreadSize);
         if (hits.size() < floorSize)

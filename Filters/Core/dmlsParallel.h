@@ -12,7 +12,11 @@
 
 #include "dmlsTypes.h"
 
+#include <algorithm>
 #include <cstddef>
+#include <iterator>
+#include <thread>
+#include <vector>
 
 namespace dmls
 {
@@ -29,6 +33,45 @@ void ParallelFor(std::size_t count,
 
 /** Number of threads `threads` resolves to (0 = hardware concurrency, at least 1). */
 int ResolveThreadCount(int threads);
+
+/**
+ * std::sort on up to `threads` threads: one run per thread, sorted at once,
+ * then merged. `less` must order every two distinct elements (elements it
+ * cannot tell apart are equal), so the result is std::sort's whatever the
+ * thread count. `less` must not throw.
+ */
+template<typename Iterator, typename Less>
+void ParallelSort(Iterator first, Iterator last, Less less, int threads)
+{
+  const std::size_t count = static_cast<std::size_t>(std::distance(first, last));
+  constexpr std::size_t smallestRun = 1 << 16;
+  const std::size_t runs = std::min<std::size_t>(
+    static_cast<std::size_t>(ResolveThreadCount(threads)), count / smallestRun);
+  if (runs < 2)
+  {
+    std::sort(first, last, less);
+    return;
+  }
+  std::vector<Iterator> bounds;
+  for (std::size_t r = 0; r <= runs; ++r)
+  {
+    bounds.push_back(first + static_cast<std::ptrdiff_t>(count * r / runs));
+  }
+  std::vector<std::thread> pool;
+  for (std::size_t r = 1; r < runs; ++r)
+  {
+    pool.emplace_back([&bounds, &less, r] { std::sort(bounds[r], bounds[r + 1], less); });
+  }
+  std::sort(bounds[0], bounds[1], less);
+  for (std::thread& thread : pool)
+  {
+    thread.join();
+  }
+  for (std::size_t r = 1; r < runs; ++r)
+  {
+    std::inplace_merge(first, bounds[r], bounds[r + 1], less);
+  }
+}
 } // namespace dmls
 
 #endif

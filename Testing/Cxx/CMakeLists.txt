@@ -4,6 +4,9 @@
 add_executable(TestCoreAccuracy TestCoreAccuracy.cxx)
 target_link_libraries(TestCoreAccuracy PRIVATE DelaunayMLSBenchmarkCases)
 add_test(NAME core.accuracy COMMAND TestCoreAccuracy "${DELAUNAYMLS_TEST_DATA}/meshes")
+add_executable(TestCoreSearch TestCoreSearch.cxx)
+target_link_libraries(TestCoreSearch PRIVATE DelaunayMLSCore)
+add_test(NAME core.search COMMAND TestCoreSearch)
 
 # Tests of the VTK filters.
 foreach (_dmls_test TestFilters TestDegenerateInputs)

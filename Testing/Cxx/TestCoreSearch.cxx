@@ -1,0 +1,164 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The search and ordering primitives every stage relies on, against brute
+// force: kd-tree range and k-nearest queries, the parallel sort, and the
+// Z-order numbering of the prepared cloud.
+#include "dmlsKdTree.h"
+#include "dmlsParallel.h"
+#include "dmlsPreparedCloud.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <functional>
+#include <limits>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace
+{
+int failures = 0;
+
+void Expect(bool condition, const std::string& what)
+{
+  std::printf("%-70s %s\n", what.c_str(), condition ? "ok" : "FAILED");
+  if (!condition)
+  {
+    ++failures;
+  }
+}
+
+std::vector<dmls::Vec3> RandomPoints(std::size_t n, std::mt19937_64& random)
+{
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<dmls::Vec3> points(n);
+  for (dmls::Vec3& p : points)
+  {
+    p = { unit(random), unit(random), 0.1 * unit(random) };
+  }
+  return points;
+}
+
+void TestRangeAndNearest(std::mt19937_64& random)
+{
+  const std::vector<dmls::Vec3> points = RandomPoints(20000, random);
+  const dmls::KdTree tree(points);
+  bool rangeSame = true, unorderedSame = true, nearestSame = true, cappedSame = true;
+  std::vector<dmls::KdTree::Index> sorted, unordered, brute;
+  std::vector<std::pair<double, dmls::KdTree::Index>> nearest, bruteNearest;
+  for (int q = 0; q < 200; ++q)
+  {
+    const dmls::Vec3 query = RandomPoints(1, random)[0];
+    const double radius = 0.02 + 0.001 * q;
+    brute.clear();
+    bruteNearest.clear();
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      const double d2 = dmls::SquaredDistance(query, points[i]);
+      if (d2 <= radius * radius)
+      {
+        brute.push_back(static_cast<dmls::KdTree::Index>(i));
+      }
+      bruteNearest.emplace_back(d2, static_cast<dmls::KdTree::Index>(i));
+    }
+    tree.WithinRadius(query, radius, sorted);
+    rangeSame = rangeSame && sorted == brute;
+    tree.WithinRadiusUnordered(query, radius, unordered);
+    std::sort(unordered.begin(), unordered.end());
+    unorderedSame = unorderedSame && unordered == brute;
+
+    const std::size_t k = 1 + static_cast<std::size_t>(q % 97);
+    std::sort(bruteNearest.begin(), bruteNearest.end());
+    tree.KNearest(query, k, nearest);
+    nearestSame = nearestSame && std::equal(nearest.begin(), nearest.end(), bruteNearest.begin()) &&
+      nearest.size() == k;
+    // Capped by distance: the k nearest within the radius.
+    tree.KNearest(query, k, nearest, -1, radius * radius);
+    std::vector<std::pair<double, dmls::KdTree::Index>> expected;
+    for (const auto& candidate : bruteNearest)
+    {
+      if (expected.size() < k && candidate.first <= radius * radius)
+      {
+        expected.push_back(candidate);
+      }
+    }
+    cappedSame = cappedSame && nearest == expected;
+  }
+  Expect(rangeSame, "WithinRadius equals brute force (200 queries, sorted by index)");
+  Expect(unorderedSame, "WithinRadiusUnordered returns the same indices");
+  Expect(nearestSame, "KNearest equals brute force, nearest first, ties by index");
+  Expect(cappedSame, "KNearest with a distance bound equals brute force");
+}
+
+void TestParallelSort(std::mt19937_64& random)
+{
+  std::uniform_int_distribution<int> small(0, 999);
+  std::vector<std::pair<int, int>> values(300000);
+  for (auto& v : values)
+  {
+    v = { small(random), small(random) };
+  }
+  std::vector<std::pair<int, int>> expected = values;
+  std::sort(expected.begin(), expected.end());
+  bool same = true;
+  for (int threads : { 1, 2, 3, 8 })
+  {
+    std::vector<std::pair<int, int>> sorted = values;
+    dmls::ParallelSort(sorted.begin(), sorted.end(), std::less<std::pair<int, int>>(), threads);
+    same = same && sorted == expected;
+  }
+  Expect(same, "ParallelSort equals std::sort for 1, 2, 3 and 8 threads (300K, duplicates)");
+  std::vector<std::pair<int, int>> few(values.begin(), values.begin() + 10);
+  std::vector<std::pair<int, int>> fewExpected = few;
+  std::sort(fewExpected.begin(), fewExpected.end());
+  dmls::ParallelSort(few.begin(), few.end(), std::less<std::pair<int, int>>(), 2);
+  Expect(few == fewExpected, "ParallelSort of 10 elements");
+}
+
+void TestZOrder(std::mt19937_64& random)
+{
+  const std::vector<dmls::Vec3> points = RandomPoints(50000, random);
+  std::vector<double> xyz;
+  for (const dmls::Vec3& p : points)
+  {
+    xyz.insert(xyz.end(), p.begin(), p.end());
+  }
+  // A duplicate and a NaN: the maps must skip and merge them.
+  xyz.insert(xyz.end(), points[7].begin(), points[7].end());
+  xyz.insert(xyz.end(), { 0.0, std::numeric_limits<double>::quiet_NaN(), 0.0 });
+  const dmls::PreparedCloud cloud = dmls::PrepareCloud(xyz.data(), xyz.size() / 3);
+  bool mapsAgree = cloud.Points.size() == points.size() && cloud.DuplicateCount == 1 &&
+    cloud.NonFiniteCount == 1 && cloud.InputToUnique[points.size()] == cloud.InputToUnique[7] &&
+    cloud.InputToUnique[points.size() + 1] == -1;
+  for (std::size_t i = 0; i < points.size() && mapsAgree; ++i)
+  {
+    const std::int64_t u = cloud.InputToUnique[i];
+    const dmls::Vec3 back = cloud.ToInputFrame(cloud.Points[u]);
+    mapsAgree = cloud.UniqueToInput[u] == static_cast<std::int64_t>(i) &&
+      dmls::Distance(back, points[i]) < 1e-12;
+  }
+  Expect(mapsAgree, "PrepareCloud: input and unique maps agree, duplicate merged, NaN set aside");
+  // Consecutive unique points are near each other: far nearer than in input order.
+  double inputOrder = 0.0, zOrder = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i)
+  {
+    inputOrder += dmls::Distance(points[i], points[i - 1]);
+    zOrder += dmls::Distance(cloud.Points[i], cloud.Points[i - 1]) * cloud.Scale;
+  }
+  std::printf("mean step: input order %.4f, Z-order %.4f\n",
+    inputOrder / points.size(),
+    zOrder / points.size());
+  Expect(
+    zOrder < 0.1 * inputOrder, "unique points follow a Z-order (steps < 10 % of input order's)");
+}
+} // namespace
+
+int main()
+{
+  std::mt19937_64 random(20261217);
+  TestRangeAndNearest(random);
+  TestParallelSort(random);
+  TestZOrder(random);
+  return failures == 0 ? 0 : 1;
+}
