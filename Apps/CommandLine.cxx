@@ -501,6 +501,19 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0, o, v, ">= 0");
             f->SetResidualThreshold(x);
           } },
+        { "--same-side-tolerance",
+          nullptr,
+          "F",
+          "from the second pass on, fit a point only to the spread points whose last tangent "
+          "plane passes within F noise widths of it (thin parts, sharp edges); 0 (off) or > 0",
+          "SameSideTolerance",
+          [](Filter* f) { return Shown(f->GetSameSideTolerance()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
+            f->SetSameSideTolerance(x);
+          } },
         { "--maximum-spread-size",
           nullptr,
           "N",

@@ -105,6 +105,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "spreadcap", [](auto& q, double x) { q.Mls.MaximumSpreadSize = static_cast<int>(x); } },
       { "minspread", [](auto& q, double x) { q.Mls.MinimumSpreadSize = static_cast<int>(x); } },
       { "floating", [](auto& q, double x) { q.Mls.RemoveFloatingPoints = x != 0; } },
+      { "sameside", [](auto& q, double x) { q.Mls.SameSideTolerance = x; } },
       { "threads",
         [](auto& q, double x)
         {
@@ -180,7 +181,8 @@ Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
       out.Source.push_back(static_cast<std::uint32_t>(i));
     }
   }
-  std::size_t outliersOnSurface = 0, outliersInSample = 0;
+  std::size_t outliersOnSurface = 0, outliersInSample = 0, clusteredOnSurface = 0,
+              clusteredInSample = 0;
   std::vector<std::uint8_t> inSample(r.Cloud.Points.size(), 0);
   for (std::uint32_t v : r.Sample)
   {
@@ -193,11 +195,14 @@ Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
     {
       outliersOnSurface += r.Smoothed.OnSurface[u];
       outliersInSample += inSample[u];
+      clusteredOnSurface += kind[i] == 2 && r.Smoothed.OnSurface[u];
+      clusteredInSample += kind[i] == 2 && inSample[u];
     }
   }
   std::ostringstream note;
   note << "outliers_in_sample=" << outliersInSample << " outliers_on_surface=" << outliersOnSurface
-       << " ";
+       << " clustered_in_sample=" << clusteredInSample
+       << " clustered_on_surface=" << clusteredOnSurface << " ";
   note << "source=" << static_cast<int>(r.Source) << " inner=" << r.Balls.InnerCount
        << " outer=" << r.Balls.OuterCount << " small=" << r.Balls.SmallCount
        << " sample=" << r.Sample.size() << " tris=" << r.Surface.Triangles.size()

@@ -65,6 +65,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.MinimumPointsPlane = this->MinimumPointsPlane;
   parameters.RadiusClamp = this->RadiusClamp;
   parameters.ResidualThreshold = this->ResidualThreshold;
+  parameters.SameSideTolerance = this->SameSideTolerance;
   parameters.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
@@ -197,6 +198,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumPointsPlane: " << this->MinimumPointsPlane << "\n";
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
+  os << indent << "SameSideTolerance: " << this->SameSideTolerance << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";

@@ -288,6 +288,17 @@ public:
 
   ///@{
   /**
+   * From the second pass on, fit each point only to the spread points whose
+   * last tangent plane passes within this many robust noise widths of it, so
+   * that the far side of a thin part or the other face of a sharp edge does
+   * not pull it (default 3; 0 = off, the paper's kernel).
+   */
+  vtkSetClampMacro(SameSideTolerance, double, 0.0, 100.0);
+  vtkGetMacro(SameSideTolerance, double);
+  ///@}
+
+  ///@{
+  /**
    * Keep only this many points of a ball spread, the nearest to its centre
    * (default 96; 0 = all). Dense scans with noise much thicker than the spacing
    * have spreads of hundreds of points: the nearest ones fit thin parts better
@@ -395,6 +406,7 @@ protected:
   int MinimumPointsPlane = 3;
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
+  double SameSideTolerance = 3.0;
   int MaximumSpreadSize = 96;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;

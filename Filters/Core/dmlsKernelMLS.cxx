@@ -620,6 +620,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("SpreadScale must lie in [0.25, 10]");
   }
+  if (!(this->SameSideTolerance >= 0.0) || !std::isfinite(this->SameSideTolerance))
+  {
+    throw InvalidParameterError("SameSideTolerance must be a finite number >= 0");
+  }
   if (!(this->ResidualThreshold >= 0.0) || !std::isfinite(this->ResidualThreshold))
   {
     throw InvalidParameterError("ResidualThreshold must be a finite number >= 0");
@@ -865,19 +869,54 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   std::vector<std::array<double, 6>> hessians(
     parameters.RemoveFloatingPoints ? n : 0, std::array<double, 6>{});
   const double passShare = 0.6 / parameters.Passes;
+  const bool sameSide = parameters.SameSideTolerance > 0.0;
+  std::vector<Vec3> previousNormals;
   for (int pass = 0; pass < parameters.Passes; ++pass)
   {
+    if (sameSide && pass > 0)
+    {
+      previousNormals = result.Normals;
+    }
     ParallelFor(
       keptIndices.size(),
       parameters.Threads,
       [&](std::size_t begin, std::size_t end)
       {
+        std::vector<std::uint32_t> sameSideSpread;
+        std::vector<double> moved;
         for (std::size_t k = begin; k < end; ++k)
         {
           const std::uint32_t i = keptIndices[k];
           const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
+          const std::vector<std::uint32_t>* spread = &spreads[k];
+          if (sameSide && pass > 0)
+          {
+            // Points whose tangent plane of the last pass passes far from
+            // this point lie across a thin part or a sharp edge: leave them out.
+            moved.clear();
+            for (std::uint32_t j : spreads[k])
+            {
+              moved.push_back(Distance(current[j], points[j]));
+            }
+            const double tolerance = parameters.SameSideTolerance * 1.4826 * Median(moved);
+            sameSideSpread.clear();
+            for (std::uint32_t j : spreads[k])
+            {
+              const Vec3& nj = previousNormals[j];
+              if (std::abs(Dot(nj, current[i] - current[j])) <= tolerance || Dot(nj, nj) < 0.5)
+              {
+                sameSideSpread.push_back(j);
+              }
+            }
+            if (sameSideSpread.size() >=
+                static_cast<std::size_t>(parameters.MinimumPointsQuadratic) &&
+              2 * sameSideSpread.size() >= spreads[k].size())
+            {
+              spread = &sameSideSpread;
+            }
+          }
           const Fit fit =
-            FitAndProject(current[i], spreads[k], current, result.SpreadRadius[s], parameters);
+            FitAndProject(current[i], *spread, current, result.SpreadRadius[s], parameters);
           next[i] = fit.Position;
           result.Normals[i] = fit.Normal;
           result.FitDegree[i] = fit.Degree;

@@ -81,6 +81,14 @@ struct MlsParameters
    * survive but about 1 % of the true points go with them (README).
    */
   bool RemoveFloatingPoints = false;
+  /**
+   * From the second pass on, fit each point only to the spread points whose
+   * tangent plane of the last pass passes within this many robust noise widths
+   * of it (the spread's median movement so far), so that the far side of a
+   * thin part or the other face of a sharp edge does not pull it (0 = off:
+   * the paper's kernel). Measured in the README: slightly better everywhere.
+   */
+  double SameSideTolerance = 3.0;
   bool DropOutliers = true;
   int Threads = 0;
 

@@ -7,6 +7,9 @@ add_test(NAME core.accuracy COMMAND TestCoreAccuracy "${DELAUNAYMLS_TEST_DATA}/m
 add_executable(TestCoreSearch TestCoreSearch.cxx)
 target_link_libraries(TestCoreSearch PRIVATE DelaunayMLSCore)
 add_test(NAME core.search COMMAND TestCoreSearch)
+add_executable(TestCoreThinSlab TestCoreThinSlab.cxx)
+target_link_libraries(TestCoreThinSlab PRIVATE DelaunayMLSCore)
+add_test(NAME core.thin_slab COMMAND TestCoreThinSlab)
 
 # Tests of the VTK filters.
 foreach (_dmls_test TestFilters TestDegenerateInputs)

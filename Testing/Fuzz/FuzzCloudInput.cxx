@@ -200,6 +200,7 @@ dmls::PipelineParameters MakeParameters(ByteReader& input, int& secondThreads)
   mls.PolynomialDegree = std::min(2, b & 3);
   mls.Passes = 1 + ((b >> 2) & 3) % 3;
   mls.ResidualThreshold = (b & 16) ? 3.0 : 0.0;
+  mls.SameSideTolerance = (c & 2) ? 0.0 : 3.0;
   mls.MaximumSpreadSize = (b & 16) ? 8 : 96;
   mls.MinimumSpreadSize = (c & 4) ? 0 : std::min(mls.MaximumSpreadSize, 20);
   mls.RadiusClamp = (b & 32) ? 2.0 : 0.0;
