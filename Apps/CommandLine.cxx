@@ -514,6 +514,19 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
             f->SetSameSideTolerance(x);
           } },
+        { "--sheet-gap-ratio",
+          nullptr,
+          "F",
+          "fit only the near sheet of a spread whose heights over the point's plane jump by more "
+          "than F (the faces of a thin part); 0 (off) or > 1",
+          "SheetGapRatio",
+          [](Filter* f) { return Shown(f->GetSheetGapRatio()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x == 0.0 || (x > 1.0 && x <= 100.0), o, v, "0 or in (1, 100]");
+            f->SetSheetGapRatio(x);
+          } },
         { "--maximum-spread-size",
           nullptr,
           "N",

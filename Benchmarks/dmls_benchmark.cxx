@@ -106,6 +106,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "minspread", [](auto& q, double x) { q.Mls.MinimumSpreadSize = static_cast<int>(x); } },
       { "floating", [](auto& q, double x) { q.Mls.RemoveFloatingPoints = x != 0; } },
       { "sameside", [](auto& q, double x) { q.Mls.SameSideTolerance = x; } },
+      { "sheetgap", [](auto& q, double x) { q.Mls.SheetGapRatio = x; } },
       { "threads",
         [](auto& q, double x)
         {

@@ -66,6 +66,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.RadiusClamp = this->RadiusClamp;
   parameters.ResidualThreshold = this->ResidualThreshold;
   parameters.SameSideTolerance = this->SameSideTolerance;
+  parameters.SheetGapRatio = this->SheetGapRatio;
   parameters.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
@@ -199,6 +200,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
   os << indent << "SameSideTolerance: " << this->SameSideTolerance << "\n";
+  os << indent << "SheetGapRatio: " << this->SheetGapRatio << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";

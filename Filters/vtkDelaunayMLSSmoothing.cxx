@@ -77,6 +77,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Mls.RadiusClamp = this->RadiusClamp;
   parameters.Mls.ResidualThreshold = this->ResidualThreshold;
   parameters.Mls.SameSideTolerance = this->SameSideTolerance;
+  parameters.Mls.SheetGapRatio = this->SheetGapRatio;
   parameters.Mls.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.Mls.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.Mls.RemoveFloatingPoints = this->RemoveFloatingPoints;
@@ -201,6 +202,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
   os << indent << "SameSideTolerance: " << this->SameSideTolerance << "\n";
+  os << indent << "SheetGapRatio: " << this->SheetGapRatio << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";

@@ -299,6 +299,17 @@ public:
 
   ///@{
   /**
+   * Two sheets in one spread (the faces of a thin part): when the spread's
+   * heights over the point's plane, in increasing order, jump by more than
+   * this factor past the nearest quarter, only the points below the jump are
+   * fitted (default 2; 0 = off, the paper's kernel; otherwise above 1).
+   */
+  vtkSetClampMacro(SheetGapRatio, double, 0.0, 100.0);
+  vtkGetMacro(SheetGapRatio, double);
+  ///@}
+
+  ///@{
+  /**
    * Keep only this many points of a ball spread, the nearest to its centre
    * (default 96; 0 = all). Dense scans with noise much thicker than the spacing
    * have spreads of hundreds of points: the nearest ones fit thin parts better
@@ -407,6 +418,7 @@ protected:
   double RadiusClamp = 0.0;
   double ResidualThreshold = 0.0;
   double SameSideTolerance = 3.0;
+  double SheetGapRatio = 2.0;
   int MaximumSpreadSize = 96;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;

@@ -137,6 +137,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>From the second pass on, fit each point only to the spread points whose last tangent plane passes within this many robust noise widths of it, so that the far side of a thin part or the other face of a sharp edge does not pull it (default 3; 0 = off, the paper's kernel).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SheetGapRatio" command="SetSheetGapRatio" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Two sheets in one spread (the faces of a thin part): when the spread's heights over the point's plane, in increasing order, jump by more than this factor past the nearest quarter, only the points below the jump are fitted (default 2; 0 = off, the paper's kernel; otherwise above 1).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaximumSpreadSize" command="SetMaximumSpreadSize" number_of_elements="1" default_values="96" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Keep only this many points of a ball spread, the nearest to its centre (default 96; 0 = all; otherwise at least 6). Dense scans whose noise is much thicker than the spacing have spreads of hundreds of points: the nearest ones fit thin parts better and cost less.</Documentation>
@@ -179,7 +183,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="MaximumSpreadSize"/><Property name="MinimumSpreadSize"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="MaximumSpreadSize"/><Property name="MinimumSpreadSize"/>
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
@@ -377,6 +381,10 @@ Surface.
       <DoubleVectorProperty name="SameSideTolerance" command="SetSameSideTolerance" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>From the second pass on, fit each point only to the spread points whose last tangent plane passes within this many robust noise widths of it, so that the far side of a thin part or the other face of a sharp edge does not pull it (default 3; 0 = off, the paper's kernel).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SheetGapRatio" command="SetSheetGapRatio" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Two sheets in one spread (the faces of a thin part): when the spread's heights over the point's plane, in increasing order, jump by more than this factor past the nearest quarter, only the points below the jump are fitted (default 2; 0 = off, the paper's kernel; otherwise above 1).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumSpreadSize" command="SetMaximumSpreadSize" number_of_elements="1" default_values="96" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>

@@ -37,7 +37,8 @@ Fit FitAndProject(const Vec3& x,
   const std::vector<std::uint32_t>& neighbors,
   const std::vector<Vec3>& source,
   double radius,
-  const MlsParameters& parameters)
+  const MlsParameters& parameters,
+  bool splitSheets = true)
 {
   Fit fit;
   fit.Position = x;
@@ -79,6 +80,44 @@ Fit FitAndProject(const Vec3& x,
     return fit; // collinear spread, or no dominant plane
   }
   const Eigen::Vector3d n = eigen.eigenvectors().col(0);
+  if (splitSheets && parameters.SheetGapRatio > 0.0)
+  {
+    // Two sheets in one spread (the faces of a thin part): heights over the
+    // plane through x fall into two groups with a gap between them; fit the
+    // near group alone. A single noisy sheet has no such gap.
+    std::vector<std::pair<double, std::uint32_t>> heights;
+    heights.reserve(m);
+    for (std::uint32_t j : neighbors)
+    {
+      const Vec3& y = source[j];
+      heights.emplace_back(std::abs(n.dot(Eigen::Vector3d(y[0], y[1], y[2]) - px)), j);
+    }
+    std::sort(heights.begin(), heights.end());
+    const std::size_t smallest = std::max<std::size_t>(
+      static_cast<std::size_t>(std::max(6, parameters.MinimumPointsQuadratic)), (m + 3) / 4);
+    std::size_t split = 0;
+    double widest = parameters.SheetGapRatio;
+    for (std::size_t k = smallest; k < m; ++k)
+    {
+      const double below = heights[k - 1].first, above = heights[k].first;
+      if (below > 0.0 && above > widest * below)
+      {
+        widest = above / below;
+        split = k;
+      }
+    }
+    if (split > 0)
+    {
+      std::vector<std::uint32_t> near;
+      near.reserve(split);
+      for (std::size_t k = 0; k < split; ++k)
+      {
+        near.push_back(heights[k].second);
+      }
+      std::sort(near.begin(), near.end());
+      return FitAndProject(x, near, source, radius, parameters, false);
+    }
+  }
   const Eigen::Vector3d e1 = eigen.eigenvectors().col(2);
   const Eigen::Vector3d e2 = n.cross(e1);
   const Eigen::Vector3d q = px - (n.dot(px - centroid)) * n;
@@ -619,6 +658,11 @@ void MlsParameters::Validate() const
   if (!(this->SpreadScale >= 0.25 && this->SpreadScale <= 10.0))
   {
     throw InvalidParameterError("SpreadScale must lie in [0.25, 10]");
+  }
+  if (!(this->SheetGapRatio == 0.0 || this->SheetGapRatio > 1.0) ||
+    !std::isfinite(this->SheetGapRatio))
+  {
+    throw InvalidParameterError("SheetGapRatio must be 0 (off) or a finite number > 1");
   }
   if (!(this->SameSideTolerance >= 0.0) || !std::isfinite(this->SameSideTolerance))
   {

@@ -89,6 +89,13 @@ struct MlsParameters
    * the paper's kernel). Measured in the README: slightly better everywhere.
    */
   double SameSideTolerance = 3.0;
+  /**
+   * Two sheets in one spread (the faces of a thin part): when the heights of
+   * the spread over the point's plane, in increasing order, jump by more than
+   * this factor past the nearest quarter, only the points below the jump are
+   * fitted (0 = off: the paper's kernel). Measured in the README.
+   */
+  double SheetGapRatio = 2.0;
   bool DropOutliers = true;
   int Threads = 0;
 

@@ -2,8 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // A closed slab three spacings thick: a Euclidean spread ball reaches the other
 // face, and a kernel that fits both faces at once pulls the points towards the
-// mid-plane. Measured against the true slab surface, the default kernel (same
-// side only from the second pass on) against the paper's (SameSideTolerance 0).
+// mid-plane. Measured against the true slab surface, the default kernel (the
+// near sheet of a two-sheet spread, the same side from the second pass on)
+// against the paper's (SheetGapRatio 0, SameSideTolerance 0).
 // The assertions are the measured levels with a margin; the slab is also where
 // the thin-part target is not met yet (see the numbers printed).
 #include "dmlsPipeline.h"
@@ -93,11 +94,9 @@ Cloud SampleSlab(std::size_t count, double sigma, unsigned seed)
   return cloud;
 }
 
-/** RMS distance to the slab of the central face points, after smoothing with `tolerance`. */
-double SmoothedRms(const Cloud& cloud, double tolerance, double& inputRms)
+/** RMS distance to the slab of the central face points after smoothing. */
+double SmoothedRms(const Cloud& cloud, const dmls::PipelineParameters& parameters, double& inputRms)
 {
-  dmls::PipelineParameters parameters;
-  parameters.Mls.SameSideTolerance = tolerance;
   const dmls::SmoothingResult r =
     dmls::SmoothPointCloud(cloud.Xyz.data(), cloud.Xyz.size() / 3, parameters);
   double sum = 0.0, inputSum = 0.0;
@@ -129,22 +128,30 @@ int main()
   {
     const Cloud cloud = SampleSlab(20000, sigma, 7);
     double inputRms = 0.0;
-    const double sameSide = SmoothedRms(cloud, 3.0, inputRms);
-    const double paper = SmoothedRms(cloud, 0.0, inputRms);
+    const double defaults = SmoothedRms(cloud, dmls::PipelineParameters(), inputRms);
+    dmls::PipelineParameters literal;
+    literal.Mls.SheetGapRatio = 0.0;
+    literal.Mls.SameSideTolerance = 0.0;
+    const double paper = SmoothedRms(cloud, literal, inputRms);
     const std::string tag = "slab sigma " + std::to_string(sigma).substr(0, 6) + ": ";
-    std::printf("%sinput RMS %.5f, paper's kernel %.5f, same side %.5f\n",
+    std::printf("%sinput RMS %.5f, paper's kernel %.5f, defaults %.5f\n",
       tag.c_str(),
       inputRms,
       paper,
-      sameSide);
-    // Measured: 0.70 and 0.93 of the paper's kernel. Both kernels still end
-    // above the input's RMS here (1.08 / 1.55 and 1.34 / 1.43 of it): the
-    // first pass fits both faces before any normal can tell them apart.
-    const double limit = sigma < 0.004 ? 0.8 : 1.0;
-    Check(sameSide <= limit * paper,
-      tag + "same-side RMS / paper's kernel RMS",
-      sameSide / paper,
-      limit);
+      defaults);
+    // Measured: 0.40 and 0.82 of the paper's kernel's RMS, 0.62 and 1.18 of
+    // the input's. Half a spacing of noise blurs the gap between the faces
+    // (six noise widths apart), and the result stays above the input's there.
+    const bool quiet = sigma < 0.004;
+    Check(defaults <= (quiet ? 0.5 : 0.92) * paper,
+      tag + "defaults RMS / paper's kernel RMS",
+      defaults / paper,
+      quiet ? 0.5 : 0.92);
+    if (quiet)
+    {
+      Check(
+        defaults <= 0.75 * inputRms, tag + "defaults RMS / input RMS", defaults / inputRms, 0.75);
+    }
   }
   return failures == 0 ? 0 : 1;
 }

@@ -171,6 +171,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetNumberOfPasses(parameters.Mls.Passes);
   filter->SetResidualThreshold(parameters.Mls.ResidualThreshold);
   filter->SetSameSideTolerance(parameters.Mls.SameSideTolerance);
+  filter->SetSheetGapRatio(parameters.Mls.SheetGapRatio);
   filter->SetMaximumSpreadSize(parameters.Mls.MaximumSpreadSize);
   filter->SetMinimumSpreadSize(parameters.Mls.MinimumSpreadSize);
   filter->SetRemoveFloatingPoints(parameters.Mls.RemoveFloatingPoints);
