@@ -86,9 +86,10 @@ std::vector<double> MeanNeighborDistances(const KdTree& tree,
     [&](std::size_t begin, std::size_t end)
     {
       std::vector<std::pair<double, KdTree::Index>> neighbors;
+      double reach = 0.0;
       for (std::size_t i = begin; i < end; ++i)
       {
-        tree.KNearest(points[i], kEff, neighbors, static_cast<std::int64_t>(i));
+        tree.KNearestNear(points[i], kEff, neighbors, static_cast<std::int64_t>(i), reach);
         double sum = 0.0;
         for (const auto& n : neighbors)
         {

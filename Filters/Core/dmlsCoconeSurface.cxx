@@ -97,9 +97,10 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
         {
           std::vector<std::pair<double, KdTree::Index>> neighbors;
           std::vector<double> around;
+          double reach = 0.0;
           for (std::size_t i = begin; i < end; ++i)
           {
-            tree.KNearest(samplePoints[i], k, neighbors, static_cast<std::int64_t>(i));
+            tree.KNearestNear(samplePoints[i], k, neighbors, static_cast<std::int64_t>(i), reach);
             around.clear();
             for (const auto& n : neighbors)
             {

@@ -163,6 +163,23 @@ void KdTree::KNearest(const Vec3& query,
   std::sort_heap(result.begin(), result.end(), worse);
 }
 
+void KdTree::KNearestNear(const Vec3& query,
+  std::size_t k,
+  std::vector<std::pair<double, Index>>& result,
+  std::int64_t exclude,
+  double& reach) const
+{
+  if (reach > 0.0)
+  {
+    this->KNearest(query, k, result, exclude, 1.3225 * reach); // 1.15 times the distance
+  }
+  if (!(reach > 0.0) || result.size() < k)
+  {
+    this->KNearest(query, k, result, exclude);
+  }
+  reach = result.size() == k && k > 0 ? result.back().first : 0.0;
+}
+
 std::int64_t KdTree::Nearest(const Vec3& query, double* squaredDistance) const
 {
   std::vector<std::pair<double, Index>> best;

@@ -43,6 +43,18 @@ public:
   /** Index of the nearest point, or -1 for an empty tree. */
   std::int64_t Nearest(const Vec3& query, double* squaredDistance = nullptr) const;
 
+  /**
+   * KNearest for queries in spatial order: `reach` (a squared distance, 0 at
+   * first) is the k-th distance of the last query; a search bounded a little
+   * beyond it prunes early and, when it finds k points, gives exactly
+   * KNearest's answer (otherwise the unbounded search runs). Updates `reach`.
+   */
+  void KNearestNear(const Vec3& query,
+    std::size_t k,
+    std::vector<std::pair<double, Index>>& result,
+    std::int64_t exclude,
+    double& reach) const;
+
   /** All indices within `radius` (closed ball), sorted by index. */
   void WithinRadius(const Vec3& query, double radius, std::vector<Index>& result) const;
 

@@ -235,9 +235,10 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
     [&](std::size_t begin, std::size_t end)
     {
       std::vector<std::pair<double, KdTree::Index>> found;
+      double reach = 0.0;
       for (std::size_t a = begin; a < end; ++a)
       {
-        tree.KNearest(nodePositions[a], k, found, static_cast<std::int64_t>(a));
+        tree.KNearestNear(nodePositions[a], k, found, static_cast<std::int64_t>(a), reach);
         for (std::size_t t = 0; t < k; ++t)
         {
           nearest[a * k + t] = t < found.size() ? found[t].second : static_cast<std::uint32_t>(a);
@@ -773,10 +774,13 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     [&](std::size_t begin, std::size_t end)
     {
       std::vector<KdTree::Index> hits;
+      std::vector<std::pair<double, KdTree::Index>> nearest;
+      double reach = 0.0;
       for (std::size_t i = begin; i < end; ++i)
       {
-        double d2 = 0.0;
-        nearestSurface[i] = surfaceVertices[surfaceTree.Nearest(points[i], &d2)];
+        surfaceTree.KNearestNear(points[i], 1, nearest, -1, reach);
+        const double d2 = nearest[0].first;
+        nearestSurface[i] = surfaceVertices[nearest[0].second];
         const double r = result.SpreadRadius[nearestSurface[i]];
         if (result.OnSurface[i] || d2 <= r * r)
         {

@@ -85,6 +85,25 @@ void TestRangeAndNearest(std::mt19937_64& random)
     }
     cappedSame = cappedSame && nearest == expected;
   }
+  // Hinted searches along a walk of nearby queries (and random jumps) give
+  // exactly the unhinted answer, whether the bounded search suffices or not.
+  bool hintedSame = true;
+  double reach = 0.0;
+  std::vector<std::pair<double, dmls::KdTree::Index>> hinted;
+  dmls::Vec3 walker{ 0.0, 0.0, 0.0 };
+  std::normal_distribution<double> step(0.0, 0.01);
+  for (int q = 0; q < 2000; ++q)
+  {
+    walker = q % 100 == 99 ? RandomPoints(1, random)[0]
+                           : dmls::Vec3{ walker[0] + step(random),
+                               walker[1] + step(random),
+                               walker[2] + 0.1 * step(random) };
+    const std::size_t k = 1 + static_cast<std::size_t>(q % 8);
+    tree.KNearestNear(walker, k, hinted, q % 3 == 0 ? -1 : q, reach);
+    tree.KNearest(walker, k, nearest, q % 3 == 0 ? -1 : q);
+    hintedSame = hintedSame && hinted == nearest;
+  }
+  Expect(hintedSame, "KNearestNear equals KNearest along a walk (2000 queries)");
   Expect(rangeSame, "WithinRadius equals brute force (200 queries, sorted by index)");
   Expect(unorderedSame, "WithinRadiusUnordered returns the same indices");
   Expect(nearestSame, "KNearest equals brute force, nearest first, ties by index");
