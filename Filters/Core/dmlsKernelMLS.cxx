@@ -85,36 +85,39 @@ Fit FitAndProject(const Vec3& x,
     // Two sheets in one spread (the faces of a thin part): heights over the
     // plane through x fall into two groups with a gap between them; fit the
     // near group alone. A single noisy sheet has no such gap.
-    std::vector<std::pair<double, std::uint32_t>> heights;
-    heights.reserve(m);
+    thread_local std::vector<double> heights, sorted;
+    heights.clear();
     for (std::uint32_t j : neighbors)
     {
       const Vec3& y = source[j];
-      heights.emplace_back(std::abs(n.dot(Eigen::Vector3d(y[0], y[1], y[2]) - px)), j);
+      heights.push_back(std::abs(n.dot(Eigen::Vector3d(y[0], y[1], y[2]) - px)));
     }
-    std::sort(heights.begin(), heights.end());
+    sorted = heights;
+    std::sort(sorted.begin(), sorted.end());
     const std::size_t smallest = std::max<std::size_t>(
       static_cast<std::size_t>(std::max(6, parameters.MinimumPointsQuadratic)), (m + 3) / 4);
-    std::size_t split = 0;
+    double cut = 0.0;
     double widest = parameters.SheetGapRatio;
     for (std::size_t k = smallest; k < m; ++k)
     {
-      const double below = heights[k - 1].first, above = heights[k].first;
+      const double below = sorted[k - 1], above = sorted[k];
       if (below > 0.0 && above > widest * below)
       {
         widest = above / below;
-        split = k;
+        cut = above;
       }
     }
-    if (split > 0)
+    if (cut > 0.0)
     {
+      // Exactly the heights below the jump, in the spread's order.
       std::vector<std::uint32_t> near;
-      near.reserve(split);
-      for (std::size_t k = 0; k < split; ++k)
+      for (std::size_t t = 0; t < m; ++t)
       {
-        near.push_back(heights[k].second);
+        if (heights[t] < cut)
+        {
+          near.push_back(neighbors[t]);
+        }
       }
-      std::sort(near.begin(), near.end());
       return FitAndProject(x, near, source, radius, parameters, false);
     }
   }
