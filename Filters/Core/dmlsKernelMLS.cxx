@@ -313,10 +313,6 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
   treeEdges.reserve(m);
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
-    if (e > 0 && edges[e].A == edges[e - 1].A && edges[e].B == edges[e - 1].B)
-    {
-      continue; // the same pair, found from both ends
-    }
     const std::uint32_t ra = find(forest, edges[e].A), rb = find(forest, edges[e].B);
     if (ra == rb)
     {
@@ -922,11 +918,17 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const double passShare = 0.6 / parameters.Passes;
   const bool sameSide = parameters.SameSideTolerance > 0.0;
   std::vector<Vec3> previousNormals;
+  std::vector<double> movedSoFar;
   for (int pass = 0; pass < parameters.Passes; ++pass)
   {
     if (sameSide && pass > 0)
     {
       previousNormals = result.Normals;
+      movedSoFar.assign(n, 0.0);
+      for (std::uint32_t i : keptIndices)
+      {
+        movedSoFar[i] = Distance(current[i], points[i]);
+      }
     }
     ParallelFor(
       keptIndices.size(),
@@ -947,7 +949,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
             moved.clear();
             for (std::uint32_t j : spreads[k])
             {
-              moved.push_back(Distance(current[j], points[j]));
+              moved.push_back(movedSoFar[j]);
             }
             const double tolerance = parameters.SameSideTolerance * 1.4826 * Median(moved);
             sameSideSpread.clear();
