@@ -539,6 +539,19 @@ const std::vector<Group>& Groups()
             Require(x == 0 || x >= 6, o, v, "0 or in [6, 1000000]");
             f->SetMaximumSpreadSize(x);
           } },
+        { "--spread-size-noise-factor",
+          nullptr,
+          "F",
+          "lower that cap to F x (noise / spacing)^2, both estimated from the cloud, never below "
+          "the minimum spread size; 0 = the fixed cap",
+          "SpreadSizeNoiseFactor",
+          [](Filter* f) { return Shown(f->GetSpreadSizeNoiseFactor()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 1000000.0, o, v, "in [0, 1000000]");
+            f->SetSpreadSizeNoiseFactor(x);
+          } },
         { "--minimum-spread-size",
           nullptr,
           "N",

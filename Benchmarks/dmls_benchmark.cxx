@@ -107,6 +107,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "floating", [](auto& q, double x) { q.Mls.RemoveFloatingPoints = x != 0; } },
       { "sameside", [](auto& q, double x) { q.Mls.SameSideTolerance = x; } },
       { "sheetgap", [](auto& q, double x) { q.Mls.SheetGapRatio = x; } },
+      { "spreadnoise", [](auto& q, double x) { q.Mls.SpreadSizeNoiseFactor = x; } },
       { "threads",
         [](auto& q, double x)
         {
@@ -203,7 +204,8 @@ Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
   std::ostringstream note;
   note << "outliers_in_sample=" << outliersInSample << " outliers_on_surface=" << outliersOnSurface
        << " clustered_in_sample=" << clusteredInSample
-       << " clustered_on_surface=" << clusteredOnSurface << " ";
+       << " clustered_on_surface=" << clusteredOnSurface
+       << " noise_spacing=" << r.Smoothed.NoiseToSpacing << " cap=" << r.Smoothed.SpreadCap << " ";
   note << "source=" << static_cast<int>(r.Source) << " inner=" << r.Balls.InnerCount
        << " outer=" << r.Balls.OuterCount << " small=" << r.Balls.SmallCount
        << " sample=" << r.Sample.size() << " tris=" << r.Surface.Triangles.size()

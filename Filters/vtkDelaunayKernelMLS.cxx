@@ -68,6 +68,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.SameSideTolerance = this->SameSideTolerance;
   parameters.SheetGapRatio = this->SheetGapRatio;
   parameters.MaximumSpreadSize = this->MaximumSpreadSize;
+  parameters.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
   parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.DropOutliers = this->DropOutliers;
@@ -202,6 +203,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SameSideTolerance: " << this->SameSideTolerance << "\n";
   os << indent << "SheetGapRatio: " << this->SheetGapRatio << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
+  os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";

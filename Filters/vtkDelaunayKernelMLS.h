@@ -128,6 +128,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Lower the spread cap to this factor times (noise / spacing)^2, never
+   * below MinimumSpreadSize (default 20; 0 = the fixed MaximumSpreadSize).
+   * The noise and the spacing are estimated from the cloud itself (quadratic
+   * fits to the 128 nearest points of a sample), so a spread covers a disc of
+   * about 2.5 noise widths: few points where the noise is thin, which keeps
+   * thin parts and curvature, many where it is thick. The estimate and the
+   * cap used are in the field data of Smoothed Points (NoiseToSpacing,
+   * SpreadSizeCap).
+   */
+  vtkSetClampMacro(SpreadSizeNoiseFactor, double, 0.0, 1000000.0);
+  vtkGetMacro(SpreadSizeNoiseFactor, double);
+  ///@}
+
+  ///@{
   /** Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off). */
   vtkSetMacro(MinimumSpreadSize, int);
   vtkGetMacro(MinimumSpreadSize, int);
@@ -182,6 +197,7 @@ protected:
   double SameSideTolerance = 3.0;
   double SheetGapRatio = 2.0;
   int MaximumSpreadSize = 96;
+  double SpreadSizeNoiseFactor = 20.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;

@@ -6,6 +6,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCellArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
@@ -333,6 +334,16 @@ void BuildSmoothedOutputs(vtkPointSet* input,
   }
   pd->SetNormals(normals);
   pd->SetActiveScalars("SpreadRadius");
+  // What the spread cap followed: one value each, for the Information panel.
+  vtkFieldData* fd = smoothed->GetFieldData();
+  auto noise = MakeArray<vtkDoubleArray>("NoiseToSpacing", 1);
+  noise->SetValue(0, mls.NoiseToSpacing);
+  auto cap = MakeArray<vtkIntArray>("SpreadSizeCap", 1);
+  cap->SetValue(0, static_cast<int>(mls.SpreadCap));
+  fd->RemoveArray("NoiseToSpacing");
+  fd->RemoveArray("SpreadSizeCap");
+  fd->AddArray(noise);
+  fd->AddArray(cap);
   if (outliers)
   {
     BuildPointOutput(input, outlierIds, outlierPositions, outliers);

@@ -145,6 +145,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Keep only this many points of a ball spread, the nearest to its centre (default 96; 0 = all; otherwise at least 6). Dense scans whose noise is much thicker than the spacing have spreads of hundreds of points: the nearest ones fit thin parts better and cost less.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SpreadSizeNoiseFactor" command="SetSpreadSizeNoiseFactor" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Lower the spread cap to this factor times (noise / spacing) squared, never below Minimum Spread Size (default 20; 0 = the fixed Maximum Spread Size). Noise and spacing are estimated from the cloud (quadratic fits to the 128 nearest points of a sample), so a spread covers a disc of about 2.5 noise widths: few points where the noise is thin, which keeps thin parts and curvature, many where it is thick. The estimate and the cap used are in the field data of Smoothed Points (NoiseToSpacing, SpreadSizeCap).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Extend a ball spread holding fewer points to this many nearest ones (default 20; 0 = off; otherwise at least 6 and at most Maximum Spread Size). At low noise the preliminary surface has short edges, and a ball of the spread radius holds too few points to smooth.</Documentation>
@@ -183,7 +187,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="MaximumSpreadSize"/><Property name="MinimumSpreadSize"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="MinimumSpreadSize"/>
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
@@ -390,6 +394,10 @@ Surface.
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Most points of a ball spread, the nearest to its centre (default 96; 0 = all).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SpreadSizeNoiseFactor" command="SetSpreadSizeNoiseFactor" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000000"/>
+        <Documentation>Lower the spread cap to this factor times (noise / spacing) squared, never below Minimum Spread Size (default 20; 0 = the fixed Maximum Spread Size). Noise and spacing are estimated from the cloud (quadratic fits to the 128 nearest points of a sample), so a spread covers a disc of about 2.5 noise widths: few points where the noise is thin, which keeps thin parts and curvature, many where it is thick. The estimate and the cap used are in the field data of Smoothed Points (NoiseToSpacing, SpreadSizeCap).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off).</Documentation>

@@ -26,6 +26,8 @@ struct Fit
   std::uint8_t Degree = 0;
   /** Second derivatives of the fitted height along Normal: xx xy xz yy yz zz. */
   std::array<double, 6> Hessian{};
+  /** RMS of the quadratic's height residuals (degree 2 only; -1 otherwise). */
+  double Residual = -1.0;
 };
 
 /**
@@ -150,6 +152,7 @@ Fit FitAndProject(const Vec3& x,
     // a fraction of the cost. Rank-deficient spreads fall back to the plane.
     Eigen::Matrix<double, 6, 6> normalMatrix = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+    double heightSquares = 0.0, weightSum = 0.0;
     for (std::uint32_t j : neighbors)
     {
       const Vec3& y = source[j];
@@ -166,7 +169,10 @@ Fit FitAndProject(const Vec3& x,
           normalMatrix(r, c) += wr * phi(c);
         }
       }
-      rhs += (w * d.dot(n)) * phi;
+      const double h = d.dot(n);
+      rhs += (w * h) * phi;
+      heightSquares += w * h * h;
+      weightSum += w;
     }
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normalMatrix);
     if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-12)
@@ -177,6 +183,9 @@ Fit FitAndProject(const Vec3& x,
         result = q + c(0) * n;
         normal = (n - (c(1) / scale) * e1 - (c(2) / scale) * e2).normalized();
         fit.Degree = 2;
+        // Least squares: the residual sum is y'y - c'X'y.
+        fit.Residual =
+          std::sqrt(std::max(0.0, heightSquares - c.dot(rhs)) / std::max(1.0, weightSum - 6.0));
         const Eigen::Matrix3d hessian =
           (2.0 * c(3) * e1 * e1.transpose() + c(4) * (e1 * e2.transpose() + e2 * e1.transpose()) +
             2.0 * c(5) * e2 * e2.transpose()) /
@@ -634,6 +643,66 @@ UnresolvedNoise MeasureUnresolvedNoise(const std::vector<std::uint32_t>& nodes,
   return measured;
 }
 
+/**
+ * The cloud's noise in units of its spacing, from an evenly spread sample of
+ * at most `sampleCount` points: the median RMS residual of a quadratic fit to
+ * each one's 128 nearest points over the spacing those points imply (their
+ * disc of radius r holds 128 points: spacing r sqrt(pi / 128)).
+ * 0 when no sample point gives a fit.
+ */
+constexpr std::size_t NoiseSampleCount = 4096;
+constexpr double Pi = 3.14159265358979323846;
+
+double EstimateNoiseToSpacing(const std::vector<Vec3>& points,
+  const KdTree& tree,
+  const MlsParameters& parameters,
+  std::size_t sampleCount)
+{
+  constexpr std::size_t fitNeighbors = 128;
+  if (points.size() <= fitNeighbors || sampleCount == 0)
+  {
+    return 0.0;
+  }
+  // The points are in Z-order, so a fixed stride samples the whole surface.
+  const std::size_t stride = std::max<std::size_t>(1, points.size() / sampleCount);
+  const std::size_t count = (points.size() + stride - 1) / stride;
+  std::vector<double> residuals(count, -1.0), spacings(count, 0.0);
+  MlsParameters plain = parameters;
+  plain.Kernel = KernelShape::Box;
+  plain.PolynomialDegree = 2;
+  ParallelFor(count,
+    parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::pair<double, KdTree::Index>> nearest;
+      std::vector<std::uint32_t> neighbors;
+      for (std::size_t t = begin; t < end; ++t)
+      {
+        const std::size_t i = t * stride;
+        tree.KNearest(points[i], fitNeighbors, nearest);
+        neighbors.clear();
+        for (const auto& hit : nearest)
+        {
+          neighbors.push_back(hit.second);
+        }
+        residuals[t] = FitAndProject(points[i], neighbors, points, 0.0, plain, false).Residual;
+        // Spacing over the surface: the k nearest cover a disc of radius r_k.
+        spacings[t] = std::sqrt(nearest.back().first * Pi / static_cast<double>(nearest.size()));
+      }
+    },
+    {});
+  std::vector<double> fitted;
+  for (double r : residuals)
+  {
+    if (r >= 0.0)
+    {
+      fitted.push_back(r);
+    }
+  }
+  const double spacing = Median(spacings);
+  return fitted.empty() || !(spacing > 0.0) ? 0.0 : Median(fitted) / spacing;
+}
+
 } // namespace
 
 void MlsParameters::Validate() const
@@ -663,6 +732,10 @@ void MlsParameters::Validate() const
     !std::isfinite(this->SheetGapRatio))
   {
     throw InvalidParameterError("SheetGapRatio must be 0 (off) or a finite number > 1");
+  }
+  if (!(this->SpreadSizeNoiseFactor >= 0.0 && this->SpreadSizeNoiseFactor <= 1.0e6))
+  {
+    throw InvalidParameterError("SpreadSizeNoiseFactor must lie in [0, 1000000]");
   }
   if (!(this->SameSideTolerance >= 0.0) || !std::isfinite(this->SameSideTolerance))
   {
@@ -820,6 +893,21 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   }
   const KdTree keptTree(keptPoints);
 
+  // The spread cap follows the noise: a noise band a few spacings thick needs
+  // many points to average, a thin one is smoothed best by few (measured in
+  // the README).
+  std::size_t cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
+  if (cap > 0 && parameters.SpreadSizeNoiseFactor > 0.0)
+  {
+    result.NoiseToSpacing =
+      EstimateNoiseToSpacing(keptPoints, keptTree, parameters, NoiseSampleCount);
+    const double wanted =
+      std::round(parameters.SpreadSizeNoiseFactor * result.NoiseToSpacing * result.NoiseToSpacing);
+    const double lowest = std::max(6, parameters.MinimumSpreadSize);
+    cap = static_cast<std::size_t>(std::max(lowest, std::min(static_cast<double>(cap), wanted)));
+  }
+  result.SpreadCap = cap;
+
   // Spreads (as indices into `points`), stored once and reused by every pass.
   std::vector<std::vector<std::uint32_t>> spreads(keptIndices.size());
   ParallelFor(
@@ -829,7 +917,6 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     {
       std::vector<KdTree::Index> hits;
       std::vector<std::pair<double, KdTree::Index>> nearest;
-      const auto cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
       // Distance to the cap-th nearest point of the last crowded spread (0 = none).
       double lastReach = 0.0;
       for (std::size_t k = begin; k < end; ++k)

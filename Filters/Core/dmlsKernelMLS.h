@@ -70,6 +70,14 @@ struct MlsParameters
    */
   int MaximumSpreadSize = 96;
   /**
+   * Lower that cap to this multiple of the cloud's noise over its spacing
+   * (estimated from a sample: quadratic-fit residuals of 32 nearest points
+   * over the mean distance to 5 nearest), never below MinimumSpreadSize;
+   * 0 = the fixed cap. Spreads then cover fewer spacings where the noise is
+   * thin, which keeps thin parts and high curvature. Measured in the README.
+   */
+  double SpreadSizeNoiseFactor = 20.0;
+  /**
    * Extend a ball spread holding fewer points to this many nearest (0 = off).
    * At low noise the preliminary surface's edges are short and a ball of the
    * spread radius holds a handful of points, too few to smooth.
@@ -134,6 +142,10 @@ struct MlsResult
   /** 1 when the point is a vertex of the preliminary surface. */
   std::vector<std::uint8_t> OnSurface;
   std::size_t OutlierCount = 0;
+  /** The estimated noise over the spacing (0 when not estimated) and the spread cap used (0 =
+   * none). */
+  double NoiseToSpacing = 0.0;
+  std::size_t SpreadCap = 0;
   /** Measured where the normals could be oriented (the inside directions were given). */
   UnresolvedNoise Unresolved;
   WarningList Warnings;

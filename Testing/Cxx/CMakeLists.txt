@@ -10,6 +10,9 @@ add_test(NAME core.search COMMAND TestCoreSearch)
 add_executable(TestCoreThinSlab TestCoreThinSlab.cxx)
 target_link_libraries(TestCoreThinSlab PRIVATE DelaunayMLSCore)
 add_test(NAME core.thin_slab COMMAND TestCoreThinSlab)
+add_executable(TestCoreNoiseEstimate TestCoreNoiseEstimate.cxx)
+target_link_libraries(TestCoreNoiseEstimate PRIVATE DelaunayMLSCore)
+add_test(NAME core.noise_estimate COMMAND TestCoreNoiseEstimate)
 
 # Tests of the VTK filters.
 foreach (_dmls_test TestFilters TestDegenerateInputs)

@@ -13,6 +13,7 @@
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
@@ -132,7 +133,7 @@ int main()
   vtkPolyData* smoothed = smoothing->GetOutput(0);
   vtkPolyData* outliers = smoothing->GetOutput(2);
 
-  // Accuracy: measured RMS 0.0043 for noise sigma 0.01 (ratio 0.43).
+  // Accuracy: measured RMS 0.0038 for noise sigma 0.01 (ratio 0.38).
   const double rms = SphereRms(smoothed);
   std::printf("sphere RMS %.5f (noise %.5f), kept %lld, outliers %lld\n",
     rms,
@@ -187,6 +188,17 @@ int main()
     Check(smoothed->GetPointData()->GetArray(name) != nullptr, std::string("array ") + name);
   Check(smoothed->GetNumberOfVerts() == smoothed->GetNumberOfPoints(),
     "one vertex cell per output point");
+  // The spread cap and the noise estimate it follows: 0.01 of noise on a
+  // unit sphere of 8000 points is a quarter of the spacing (0.040).
+  vtkDataArray* noiseToSpacing = smoothed->GetFieldData()->GetArray("NoiseToSpacing");
+  vtkDataArray* spreadCap = smoothed->GetFieldData()->GetArray("SpreadSizeCap");
+  const double estimate = noiseToSpacing ? noiseToSpacing->GetTuple1(0) : -1.0;
+  const double cap = spreadCap ? spreadCap->GetTuple1(0) : -1.0;
+  std::printf("estimated noise / spacing %.3f, spread cap %.0f\n", estimate, cap);
+  Check(estimate > 0.18 && estimate < 0.33, "field data NoiseToSpacing near 0.25");
+  Check(cap == smoothing->GetMinimumSpreadSize() &&
+      smoothed->GetPointData()->GetArray("SpreadSize")->GetRange()[1] <= cap,
+    "field data SpreadSizeCap is the floor at this noise and bounds SpreadSize");
 
   // Normals point outward on a clean sphere, where inside and outside are known.
   // (With scattered outliers the inner/outer labels, hence the sides, are not reliable yet.)

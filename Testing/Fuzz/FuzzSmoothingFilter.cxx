@@ -173,6 +173,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetSameSideTolerance(parameters.Mls.SameSideTolerance);
   filter->SetSheetGapRatio(parameters.Mls.SheetGapRatio);
   filter->SetMaximumSpreadSize(parameters.Mls.MaximumSpreadSize);
+  filter->SetSpreadSizeNoiseFactor(parameters.Mls.SpreadSizeNoiseFactor);
   filter->SetMinimumSpreadSize(parameters.Mls.MinimumSpreadSize);
   filter->SetRemoveFloatingPoints(parameters.Mls.RemoveFloatingPoints);
   filter->SetRadiusClamp(parameters.Mls.RadiusClamp);

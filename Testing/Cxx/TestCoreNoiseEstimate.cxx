@@ -1,0 +1,112 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The spread cap follows the cloud's noise over its spacing, estimated from the
+// cloud alone. On a noisy unit sphere both are known: the spacing is
+// sqrt(4 pi / n) and the noise is the sigma of the Gaussian offsets. The
+// estimate must track the truth from a quarter to twice the spacing, and the
+// cap must be the documented clamp of SpreadSizeNoiseFactor x the estimate
+// squared. On a smooth sphere, where no spread is too large, the smaller cap
+// may cost only a little accuracy (its gain is on thin parts and curvature:
+// core.accuracy and the benchmark).
+#include "dmlsPipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+int failures = 0;
+
+void Check(bool condition, const std::string& what, double value, double low, double high)
+{
+  std::printf("%-58s %9.4f (in [%.4f, %.4f]) %s\n",
+    what.c_str(),
+    value,
+    low,
+    high,
+    condition ? "ok" : "FAILED");
+  if (!condition)
+  {
+    ++failures;
+  }
+}
+
+std::vector<double> NoisySphere(std::size_t count, double sigma, unsigned seed)
+{
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<double> xyz;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    double p[3] = { gauss(random), gauss(random), gauss(random) };
+    const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    for (double& x : p)
+    {
+      xyz.push_back(x / length + sigma * gauss(random));
+    }
+  }
+  return xyz;
+}
+
+/** RMS distance of the kept smoothed points to the unit sphere. */
+double SphereRms(const dmls::SmoothingResult& r)
+{
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::size_t u = 0; u < r.Smoothed.Positions.size(); ++u)
+  {
+    if (r.Smoothed.Kept[u])
+    {
+      const dmls::Vec3 p = r.Cloud.ToInputFrame(r.Smoothed.Positions[u]);
+      const double d = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]) - 1.0;
+      sum += d * d;
+      ++count;
+    }
+  }
+  return std::sqrt(sum / std::max<std::size_t>(1, count));
+}
+} // namespace
+
+int main()
+{
+  constexpr std::size_t count = 20000;
+  const double spacing = std::sqrt(4.0 * 3.14159265358979323846 / count);
+  const dmls::PipelineParameters defaults;
+  for (const double ratio : { 0.25, 0.5, 1.0, 2.0 })
+  {
+    const std::vector<double> xyz = NoisySphere(count, ratio * spacing, 3);
+    const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), count, defaults);
+    const std::string tag = "sphere, noise " + std::to_string(ratio).substr(0, 4) + " spacing: ";
+    // Measured: 0.25, 0.50, 0.96, 1.62. Thick noise fills the 128-point
+    // neighbourhood's disc less evenly, so the estimate falls behind at 2.
+    const double estimate = r.Smoothed.NoiseToSpacing;
+    const double low = 0.75 * ratio, high = 1.2 * ratio;
+    Check(
+      estimate >= low && estimate <= high, tag + "estimated noise / spacing", estimate, low, high);
+    const double wanted = std::round(defaults.Mls.SpreadSizeNoiseFactor * estimate * estimate);
+    const double expected = std::max<double>(
+      defaults.Mls.MinimumSpreadSize, std::min<double>(defaults.Mls.MaximumSpreadSize, wanted));
+    const double cap = static_cast<double>(r.Smoothed.SpreadCap);
+    Check(cap == expected, tag + "spread cap", cap, expected, expected);
+    if (ratio == 0.5)
+    {
+      dmls::PipelineParameters fixedCap;
+      fixedCap.Mls.SpreadSizeNoiseFactor = 0.0;
+      const dmls::SmoothingResult fixed = dmls::SmoothPointCloud(xyz.data(), count, fixedCap);
+      const double adaptive = SphereRms(r), plain = SphereRms(fixed);
+      std::printf("%sRMS adaptive cap %.5f, fixed cap %.5f\n", tag.c_str(), adaptive, plain);
+      Check(fixed.Smoothed.SpreadCap == static_cast<std::size_t>(defaults.Mls.MaximumSpreadSize),
+        tag + "fixed cap when the factor is 0",
+        static_cast<double>(fixed.Smoothed.SpreadCap),
+        defaults.Mls.MaximumSpreadSize,
+        defaults.Mls.MaximumSpreadSize);
+      // Measured: 1.028.
+      Check(adaptive <= 1.05 * plain, tag + "RMS adaptive / fixed", adaptive / plain, 0.0, 1.05);
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
