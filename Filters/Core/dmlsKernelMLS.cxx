@@ -9,7 +9,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -29,6 +31,44 @@ struct Fit
   /** RMS of the quadratic's height residuals (degree 2 only; -1 otherwise). */
   double Residual = -1.0;
 };
+
+/**
+ * Whether the values from the `from`-th smallest up, in increasing order, may
+ * hold two neighbours more than a factor 2 apart; false is exact, true may be
+ * a false alarm. Such a pair spans an empty half-octave bin of the squares
+ * (their binary exponents differ by at least 2 with nothing between), so a
+ * run of occupied bins rules it out in linear time, without the sort.
+ * Reorders `values` (a partition at `from`).
+ */
+bool MayHoldRatioTwoGap(std::vector<double>& values, std::size_t from)
+{
+  std::nth_element(
+    values.begin(), values.begin() + static_cast<std::ptrdiff_t>(from), values.end());
+  auto exponent = [](double x)
+  {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    return static_cast<int>((bits >> 52) & 0x7ff);
+  };
+  const double lowest = values[from];
+  if (!(lowest * lowest >= std::numeric_limits<double>::min()))
+  {
+    return true; // zero or subnormal squares: no exponent bins
+  }
+  const int base = exponent(lowest * lowest);
+  std::uint64_t occupied = 0;
+  for (std::size_t t = from; t < values.size(); ++t)
+  {
+    const int bin = exponent(values[t] * values[t]) - base;
+    if (bin >= 64)
+    {
+      return true;
+    }
+    occupied |= std::uint64_t(1) << bin;
+  }
+  // Bins 0 .. highest all occupied <=> occupied + 1 is a power of two.
+  return (occupied & (occupied + 1)) != 0;
+}
 
 /**
  * Plane + height-polynomial fit to `neighbors` (positions in `source`), projecting x.
@@ -94,13 +134,18 @@ Fit FitAndProject(const Vec3& x,
       const Vec3& y = source[j];
       heights.push_back(std::abs(n.dot(Eigen::Vector3d(y[0], y[1], y[2]) - px)));
     }
-    sorted = heights;
-    std::sort(sorted.begin(), sorted.end());
     const std::size_t smallest = std::max<std::size_t>(
       static_cast<std::size_t>(std::max(6, parameters.MinimumPointsQuadratic)), (m + 3) / 4);
     double cut = 0.0;
     double widest = parameters.SheetGapRatio;
-    for (std::size_t k = smallest; k < m; ++k)
+    sorted = heights;
+    const bool screened =
+      smallest < m && parameters.SheetGapRatio >= 2.0 && !MayHoldRatioTwoGap(sorted, smallest - 1);
+    if (!screened && smallest < m)
+    {
+      std::sort(sorted.begin(), sorted.end());
+    }
+    for (std::size_t k = smallest; !screened && k < m; ++k)
     {
       const double below = sorted[k - 1], above = sorted[k];
       if (below > 0.0 && above > widest * below)
