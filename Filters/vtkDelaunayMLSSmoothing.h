@@ -31,7 +31,9 @@
  *   `OnPreliminarySurface` and outward `Normals` where inside/outside is known.
  *   With DropOutliers off every finite input point is kept and an `Outlier`
  *   array marks the removed ones instead. An input array named like one of
- *   these, and the input's active normals, are kept as `Input<Name>`.
+ *   these, and the input's active normals, are kept as `Input<Name>`. Field
+ *   data `NoiseToSpacing` and `SpreadSizeCap`: the estimated noise over the
+ *   spacing and the spread cap it set (see SpreadSizeNoiseFactor).
  * - 1 "Smoothed Surface": the preliminary surface with its vertices at their
  *   smoothed positions (same connectivity). The surface ports' triangles face
  *   outward, the way the normals do.
