@@ -552,6 +552,19 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0 && x <= 1000000.0, o, v, "in [0, 1000000]");
             f->SetSpreadSizeNoiseFactor(x);
           } },
+        { "--keep-noise-widths",
+          nullptr,
+          "F",
+          "also keep the points within F estimated noise widths of a surface vertex (the tails of "
+          "a thick noise band); 0 = the spread radius alone",
+          "KeepNoiseWidths",
+          [](Filter* f) { return Shown(f->GetKeepNoiseWidths()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
+            f->SetKeepNoiseWidths(x);
+          } },
         { "--minimum-spread-size",
           nullptr,
           "N",

@@ -108,6 +108,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "sameside", [](auto& q, double x) { q.Mls.SameSideTolerance = x; } },
       { "sheetgap", [](auto& q, double x) { q.Mls.SheetGapRatio = x; } },
       { "spreadnoise", [](auto& q, double x) { q.Mls.SpreadSizeNoiseFactor = x; } },
+      { "keepnoise", [](auto& q, double x) { q.Mls.KeepNoiseWidths = x; } },
       { "threads",
         [](auto& q, double x)
         {

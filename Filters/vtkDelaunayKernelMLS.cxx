@@ -69,6 +69,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.SheetGapRatio = this->SheetGapRatio;
   parameters.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
+  parameters.KeepNoiseWidths = this->KeepNoiseWidths;
   parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.DropOutliers = this->DropOutliers;
@@ -204,6 +205,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SheetGapRatio: " << this->SheetGapRatio << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
+  os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";

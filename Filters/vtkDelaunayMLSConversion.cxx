@@ -336,12 +336,16 @@ void BuildSmoothedOutputs(vtkPointSet* input,
   pd->SetActiveScalars("SpreadRadius");
   // What the spread cap followed: one value each, for the Information panel.
   vtkFieldData* fd = smoothed->GetFieldData();
+  auto width = MakeArray<vtkDoubleArray>("EstimatedNoise", 1);
+  width->SetValue(0, mls.Noise * cloud.Scale);
   auto noise = MakeArray<vtkDoubleArray>("NoiseToSpacing", 1);
   noise->SetValue(0, mls.NoiseToSpacing);
   auto cap = MakeArray<vtkIntArray>("SpreadSizeCap", 1);
   cap->SetValue(0, static_cast<int>(mls.SpreadCap));
+  fd->RemoveArray("EstimatedNoise");
   fd->RemoveArray("NoiseToSpacing");
   fd->RemoveArray("SpreadSizeCap");
+  fd->AddArray(width);
   fd->AddArray(noise);
   fd->AddArray(cap);
   if (outliers)

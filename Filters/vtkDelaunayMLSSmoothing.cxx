@@ -80,6 +80,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Mls.SheetGapRatio = this->SheetGapRatio;
   parameters.Mls.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.Mls.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
+  parameters.Mls.KeepNoiseWidths = this->KeepNoiseWidths;
   parameters.Mls.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.Mls.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.Mls.DropOutliers = this->DropOutliers;
@@ -206,6 +207,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SheetGapRatio: " << this->SheetGapRatio << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
+  os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";

@@ -32,8 +32,9 @@
  *   With DropOutliers off every finite input point is kept and an `Outlier`
  *   array marks the removed ones instead. An input array named like one of
  *   these, and the input's active normals, are kept as `Input<Name>`. Field
- *   data `NoiseToSpacing` and `SpreadSizeCap`: the estimated noise over the
- *   spacing and the spread cap it set (see SpreadSizeNoiseFactor).
+ *   data `EstimatedNoise` (in the input's units), `NoiseToSpacing` and
+ *   `SpreadSizeCap`: the cloud's noise, the same over its spacing and the
+ *   spread cap it set (see SpreadSizeNoiseFactor, KeepNoiseWidths).
  * - 1 "Smoothed Surface": the preliminary surface with its vertices at their
  *   smoothed positions (same connectivity). The surface ports' triangles face
  *   outward, the way the normals do.
@@ -329,11 +330,22 @@ public:
    * fits to the 128 nearest points of a sample), so a spread covers a disc of
    * about 2.5 noise widths: few points where the noise is thin, which keeps
    * thin parts and curvature, many where it is thick. The estimate and the
-   * cap used are in the field data of Smoothed Points (NoiseToSpacing,
-   * SpreadSizeCap).
+   * cap used are in the field data of Smoothed Points (EstimatedNoise,
+   * NoiseToSpacing, SpreadSizeCap).
    */
   vtkSetClampMacro(SpreadSizeNoiseFactor, double, 0.0, 1000000.0);
   vtkGetMacro(SpreadSizeNoiseFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * Keep, besides the points within the spread radius of a surface vertex,
+   * those within this many estimated noise widths of one (default 4; 0 = the
+   * spread radius alone, the paper). Where the noise is thick against the
+   * spacing, the tails of the noise band reach past the radius.
+   */
+  vtkSetClampMacro(KeepNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(KeepNoiseWidths, double);
   ///@}
 
   ///@{
@@ -438,6 +450,7 @@ protected:
   double SheetGapRatio = 2.0;
   int MaximumSpreadSize = 96;
   double SpreadSizeNoiseFactor = 20.0;
+  double KeepNoiseWidths = 4.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;

@@ -688,25 +688,30 @@ UnresolvedNoise MeasureUnresolvedNoise(const std::vector<std::uint32_t>& nodes,
   return measured;
 }
 
-/**
- * The cloud's noise in units of its spacing, from an evenly spread sample of
- * at most `sampleCount` points: the median RMS residual of a quadratic fit to
- * each one's 128 nearest points over the spacing those points imply (their
- * disc of radius r holds 128 points: spacing r sqrt(pi / 128)).
- * 0 when no sample point gives a fit.
- */
+/** Medians over a sample of the cloud (0 when no sample point gives a fit). */
+struct NoiseEstimate
+{
+  /** RMS residual of a quadratic fit to a point's 128 nearest. */
+  double Noise = 0.0;
+  /** Spacing those points imply: their disc of radius r holds 128 points, r sqrt(pi / 128). */
+  double Spacing = 0.0;
+};
+
 constexpr std::size_t NoiseSampleCount = 4096;
 constexpr double Pi = 3.14159265358979323846;
 
-double EstimateNoiseToSpacing(const std::vector<Vec3>& points,
+/** The noise and spacing of `points` (indexed by `tree`), from an evenly spread sample of at most
+ * `sampleCount`. */
+NoiseEstimate EstimateNoise(const std::vector<Vec3>& points,
   const KdTree& tree,
   const MlsParameters& parameters,
   std::size_t sampleCount)
 {
   constexpr std::size_t fitNeighbors = 128;
+  NoiseEstimate estimate;
   if (points.size() <= fitNeighbors || sampleCount == 0)
   {
-    return 0.0;
+    return estimate;
   }
   // The points are in Z-order, so a fixed stride samples the whole surface.
   const std::size_t stride = std::max<std::size_t>(1, points.size() / sampleCount);
@@ -745,7 +750,12 @@ double EstimateNoiseToSpacing(const std::vector<Vec3>& points,
     }
   }
   const double spacing = Median(spacings);
-  return fitted.empty() || !(spacing > 0.0) ? 0.0 : Median(fitted) / spacing;
+  if (!fitted.empty() && spacing > 0.0)
+  {
+    estimate.Noise = Median(fitted);
+    estimate.Spacing = spacing;
+  }
+  return estimate;
 }
 
 } // namespace
@@ -777,6 +787,10 @@ void MlsParameters::Validate() const
     !std::isfinite(this->SheetGapRatio))
   {
     throw InvalidParameterError("SheetGapRatio must be 0 (off) or a finite number > 1");
+  }
+  if (!(this->KeepNoiseWidths >= 0.0 && this->KeepNoiseWidths <= 100.0))
+  {
+    throw InvalidParameterError("KeepNoiseWidths must lie in [0, 100]");
   }
   if (!(this->SpreadSizeNoiseFactor >= 0.0 && this->SpreadSizeNoiseFactor <= 1.0e6))
   {
@@ -872,6 +886,32 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     }
   }
 
+  // The cloud's noise sets the keep margin and the spread cap.
+  NoiseEstimate noise;
+  std::size_t cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
+  const bool capFollowsNoise = cap > 0 && parameters.SpreadSizeNoiseFactor > 0.0;
+  if (capFollowsNoise || parameters.KeepNoiseWidths > 0.0)
+  {
+    const KdTree allTree(points);
+    noise = EstimateNoise(points, allTree, parameters, NoiseSampleCount);
+    result.Noise = noise.Noise;
+    result.NoiseToSpacing = noise.Spacing > 0.0 ? noise.Noise / noise.Spacing : 0.0;
+  }
+  // A band a few spacings thick needs many points to average, a thin one is
+  // smoothed best by few (measured in the README).
+  if (capFollowsNoise)
+  {
+    const double wanted =
+      std::round(parameters.SpreadSizeNoiseFactor * result.NoiseToSpacing * result.NoiseToSpacing);
+    const double lowest = std::max(6, parameters.MinimumSpreadSize);
+    cap = static_cast<std::size_t>(std::max(lowest, std::min(static_cast<double>(cap), wanted)));
+  }
+  result.SpreadCap = cap;
+  // Where the noise is thick against the spacing, the band reaches beyond the
+  // spread radius of its surface vertex; the margin keeps its tails.
+  const double margin = parameters.KeepNoiseWidths * noise.Noise;
+  auto keepRadius = [&](std::uint32_t v) { return std::max(result.SpreadRadius[v], margin); };
+
   // P': the points near the preliminary surface.
   std::vector<Vec3> surfacePoints;
   for (std::uint32_t v : surfaceVertices)
@@ -882,7 +922,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   double largestRadius = 0.0;
   for (std::uint32_t v : surfaceVertices)
   {
-    largestRadius = std::max(largestRadius, result.SpreadRadius[v]);
+    largestRadius = std::max(largestRadius, keepRadius(v));
   }
   std::vector<std::uint32_t> nearestSurface(n, 0);
   ParallelFor(
@@ -898,7 +938,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         surfaceTree.KNearestNear(points[i], 1, nearest, -1, reach);
         const double d2 = nearest[0].first;
         nearestSurface[i] = surfaceVertices[nearest[0].second];
-        const double r = result.SpreadRadius[nearestSurface[i]];
+        const double r = keepRadius(nearestSurface[i]);
         if (result.OnSurface[i] || d2 <= r * r)
         {
           result.Kept[i] = 1;
@@ -911,7 +951,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           for (KdTree::Index h : hits)
           {
             const std::uint32_t v = surfaceVertices[h];
-            const double rv = result.SpreadRadius[v];
+            const double rv = keepRadius(v);
             if (SquaredDistance(points[v], points[i]) <= rv * rv)
             {
               result.Kept[i] = 1;
@@ -937,21 +977,6 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     keptPoints.push_back(points[i]);
   }
   const KdTree keptTree(keptPoints);
-
-  // The spread cap follows the noise: a noise band a few spacings thick needs
-  // many points to average, a thin one is smoothed best by few (measured in
-  // the README).
-  std::size_t cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
-  if (cap > 0 && parameters.SpreadSizeNoiseFactor > 0.0)
-  {
-    result.NoiseToSpacing =
-      EstimateNoiseToSpacing(keptPoints, keptTree, parameters, NoiseSampleCount);
-    const double wanted =
-      std::round(parameters.SpreadSizeNoiseFactor * result.NoiseToSpacing * result.NoiseToSpacing);
-    const double lowest = std::max(6, parameters.MinimumSpreadSize);
-    cap = static_cast<std::size_t>(std::max(lowest, std::min(static_cast<double>(cap), wanted)));
-  }
-  result.SpreadCap = cap;
 
   // Spreads (as indices into `points`), stored once and reused by every pass.
   std::vector<std::vector<std::uint32_t>> spreads(keptIndices.size());

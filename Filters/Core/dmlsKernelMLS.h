@@ -78,6 +78,13 @@ struct MlsParameters
    */
   double SpreadSizeNoiseFactor = 20.0;
   /**
+   * Keep, besides the points within the spread radius of a surface vertex,
+   * those within this many estimated noise widths of one (0 = the spread
+   * radius alone, the paper). Where the noise is thick against the spacing the
+   * band's tails reach past the radius. Measured in the README.
+   */
+  double KeepNoiseWidths = 4.0;
+  /**
    * Extend a ball spread holding fewer points to this many nearest (0 = off).
    * At low noise the preliminary surface's edges are short and a ball of the
    * spread radius holds a handful of points, too few to smooth.
@@ -142,8 +149,12 @@ struct MlsResult
   /** 1 when the point is a vertex of the preliminary surface. */
   std::vector<std::uint8_t> OnSurface;
   std::size_t OutlierCount = 0;
-  /** The estimated noise over the spacing (0 when not estimated) and the spread cap used (0 =
-   * none). */
+  /**
+   * The estimated noise (RMS residual of local quadratic fits, in the points'
+   * units) and the noise over the spacing, both 0 when not estimated, and the
+   * spread cap used (0 = none).
+   */
+  double Noise = 0.0;
   double NoiseToSpacing = 0.0;
   std::size_t SpreadCap = 0;
   /** Measured where the normals could be oriented (the inside directions were given). */

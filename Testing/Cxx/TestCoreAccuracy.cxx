@@ -68,7 +68,8 @@ Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
   const dmlsbench::NoisyCase& c,
   int threads,
   std::vector<dmls::Vec3>* positions = nullptr,
-  bool removeFloating = false)
+  bool removeFloating = false,
+  bool keepMargin = true)
 {
   std::vector<double> xyz;
   for (const auto& p : c.Points)
@@ -76,6 +77,8 @@ Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
   dmls::PipelineParameters parameters;
   parameters.Classifier.Threads = parameters.Cocone.Threads = parameters.Mls.Threads = threads;
   parameters.Mls.RemoveFloatingPoints = removeFloating;
+  if (!keepMargin)
+    parameters.Mls.KeepNoiseWidths = 0.0;
   const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), c.Points.size(), parameters);
   std::vector<dmls::Vec3> output, normals;
   std::vector<std::uint8_t> kind;
@@ -232,6 +235,35 @@ int main(int argc, char* argv[])
       1);
     // Measured: 0.38 with 2 % uniform outliers.
     Check(m.Ratio <= 0.5, "bunny00 30K with outliers: RMS ratio", m.Ratio, 0.5);
+  }
+  {
+    // Noise thicker than the spacing (elephant, 60,000 points, sigma = 1 %,
+    // about two spacings): the noise band's tails reach past the spread radius
+    // of their surface vertex. The keep margin of a few estimated noise widths
+    // holds them; the spread radius alone (the paper) loses them. Measured:
+    // 0.08 % lost with the margin, 1.0 % without; ratio 0.454 / 0.440 (the
+    // kept tails are the input's worst points).
+    const dmlsbench::GroundTruth truth(folder + "/elephant.off");
+    dmlsbench::CaseSpec spec;
+    spec.Samples = 60000;
+    spec.NoiseFraction = 0.01;
+    spec.Seed = 3;
+    const dmlsbench::NoisyCase thick = truth.Make(spec);
+    const Measure margin = RunDelaunayMLS(truth, thick, 0);
+    const Measure bare = RunDelaunayMLS(truth, thick, 0, nullptr, false, false);
+    std::printf("elephant 60K, sigma 1 %%: true points lost %.4f with the keep margin, %.4f "
+                "without; ratio %.3f / %.3f\n",
+      margin.TrueLost,
+      bare.TrueLost,
+      margin.Ratio,
+      bare.Ratio);
+    Check(
+      margin.TrueLost <= 0.004, "elephant 60K sigma 1 %: true points lost", margin.TrueLost, 0.004);
+    Check(margin.TrueLost <= 0.5 * bare.TrueLost,
+      "elephant 60K sigma 1 %: lost with the margin / without",
+      margin.TrueLost / std::max(1e-9, bare.TrueLost),
+      0.5);
+    Check(margin.Ratio <= 0.55, "elephant 60K sigma 1 %: RMS ratio", margin.Ratio, 0.55);
   }
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;

@@ -196,6 +196,10 @@ int main()
   const double cap = spreadCap ? spreadCap->GetTuple1(0) : -1.0;
   std::printf("estimated noise / spacing %.3f, spread cap %.0f\n", estimate, cap);
   Check(estimate > 0.18 && estimate < 0.33, "field data NoiseToSpacing near 0.25");
+  vtkDataArray* estimatedNoise = smoothed->GetFieldData()->GetArray("EstimatedNoise");
+  const double width = estimatedNoise ? estimatedNoise->GetTuple1(0) : -1.0;
+  std::printf("estimated noise %.5f (true %.5f)\n", width, sigma);
+  Check(width > 0.7 * sigma && width < 1.3 * sigma, "field data EstimatedNoise near sigma");
   Check(cap == smoothing->GetMinimumSpreadSize() &&
       smoothed->GetPointData()->GetArray("SpreadSize")->GetRange()[1] <= cap,
     "field data SpreadSizeCap is the floor at this noise and bounds SpreadSize");

@@ -174,6 +174,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetSheetGapRatio(parameters.Mls.SheetGapRatio);
   filter->SetMaximumSpreadSize(parameters.Mls.MaximumSpreadSize);
   filter->SetSpreadSizeNoiseFactor(parameters.Mls.SpreadSizeNoiseFactor);
+  filter->SetKeepNoiseWidths(parameters.Mls.KeepNoiseWidths);
   filter->SetMinimumSpreadSize(parameters.Mls.MinimumSpreadSize);
   filter->SetRemoveFloatingPoints(parameters.Mls.RemoveFloatingPoints);
   filter->SetRadiusClamp(parameters.Mls.RadiusClamp);
