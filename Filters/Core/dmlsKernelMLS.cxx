@@ -713,7 +713,8 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points,
   {
     return estimate;
   }
-  // The points are in Z-order, so a fixed stride samples the whole surface.
+  // In Z-order (as PrepareCloud numbers them) a fixed stride spreads the
+  // sample over the whole surface; in any order it stays deterministic.
   const std::size_t stride = std::max<std::size_t>(1, points.size() / sampleCount);
   const std::size_t count = (points.size() + stride - 1) / stride;
   std::vector<double> residuals(count, -1.0), spacings(count, 0.0);

@@ -70,11 +70,12 @@ struct MlsParameters
    */
   int MaximumSpreadSize = 96;
   /**
-   * Lower that cap to this multiple of the cloud's noise over its spacing
-   * (estimated from a sample: quadratic-fit residuals of 32 nearest points
-   * over the mean distance to 5 nearest), never below MinimumSpreadSize;
-   * 0 = the fixed cap. Spreads then cover fewer spacings where the noise is
-   * thin, which keeps thin parts and high curvature. Measured in the README.
+   * Lower that cap to this factor times (noise / spacing)^2, never below
+   * MinimumSpreadSize; 0 = the fixed cap. Both are estimated from a sample
+   * of the points: the RMS residual of a quadratic fit to each one's 128
+   * nearest, and the spacing their disc implies. A spread then covers a disc
+   * of about 2.5 noise widths: few points where the noise is thin, which
+   * keeps thin parts and high curvature. Measured in the README.
    */
   double SpreadSizeNoiseFactor = 20.0;
   /**
