@@ -139,19 +139,19 @@ Fit FitAndProject(const Vec3& x,
     double cut = 0.0;
     double widest = parameters.SheetGapRatio;
     sorted = heights;
-    const bool screened =
-      smallest < m && parameters.SheetGapRatio >= 2.0 && !MayHoldRatioTwoGap(sorted, smallest - 1);
-    if (!screened && smallest < m)
+    // The screen is exact for jumps above 2; smaller ratios always sort.
+    if (smallest < m &&
+      (parameters.SheetGapRatio < 2.0 || MayHoldRatioTwoGap(sorted, smallest - 1)))
     {
       std::sort(sorted.begin(), sorted.end());
-    }
-    for (std::size_t k = smallest; !screened && k < m; ++k)
-    {
-      const double below = sorted[k - 1], above = sorted[k];
-      if (below > 0.0 && above > widest * below)
+      for (std::size_t k = smallest; k < m; ++k)
       {
-        widest = above / below;
-        cut = above;
+        const double below = sorted[k - 1], above = sorted[k];
+        if (below > 0.0 && above > widest * below)
+        {
+          widest = above / below;
+          cut = above;
+        }
       }
     }
     if (cut > 0.0)
