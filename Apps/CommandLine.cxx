@@ -527,6 +527,19 @@ const std::vector<Group>& Groups()
             Require(x == 0.0 || (x > 1.0 && x <= 100.0), o, v, "0 or in (1, 100]");
             f->SetSheetGapRatio(x);
           } },
+        { "--sheet-gap-noise-widths",
+          nullptr,
+          "F",
+          "also split a spread at a jump above 1.5 x the height below it and wider than F "
+          "estimated noise widths; 0 = the ratio alone",
+          "SheetGapNoiseWidths",
+          [](Filter* f) { return Shown(f->GetSheetGapNoiseWidths()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
+            f->SetSheetGapNoiseWidths(x);
+          } },
         { "--maximum-spread-size",
           nullptr,
           "N",

@@ -107,6 +107,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "floating", [](auto& q, double x) { q.Mls.RemoveFloatingPoints = x != 0; } },
       { "sameside", [](auto& q, double x) { q.Mls.SameSideTolerance = x; } },
       { "sheetgap", [](auto& q, double x) { q.Mls.SheetGapRatio = x; } },
+      { "sheetnoise", [](auto& q, double x) { q.Mls.SheetGapNoiseWidths = x; } },
       { "spreadnoise", [](auto& q, double x) { q.Mls.SpreadSizeNoiseFactor = x; } },
       { "keepnoise", [](auto& q, double x) { q.Mls.KeepNoiseWidths = x; } },
       { "threads",

@@ -67,6 +67,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.ResidualThreshold = this->ResidualThreshold;
   parameters.SameSideTolerance = this->SameSideTolerance;
   parameters.SheetGapRatio = this->SheetGapRatio;
+  parameters.SheetGapNoiseWidths = this->SheetGapNoiseWidths;
   parameters.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
   parameters.KeepNoiseWidths = this->KeepNoiseWidths;
@@ -203,6 +204,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
   os << indent << "SameSideTolerance: " << this->SameSideTolerance << "\n";
   os << indent << "SheetGapRatio: " << this->SheetGapRatio << "\n";
+  os << indent << "SheetGapNoiseWidths: " << this->SheetGapNoiseWidths << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";

@@ -122,6 +122,18 @@ public:
   ///@}
 
   ///@{
+  /**
+   * The two-sheet test also splits at a smaller jump (above 1.5 times the
+   * height below it) when the jump is wider than this many estimated noise
+   * widths (default 0.75; 0 = the ratio alone). At low noise the far face of
+   * a thin part lies only a factor 1.5 to 2 above the near one's points; one
+   * noisy sheet never parts by that much.
+   */
+  vtkSetClampMacro(SheetGapNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(SheetGapNoiseWidths, double);
+  ///@}
+
+  ///@{
   /** Most points of a ball spread, the nearest to its centre (default 96; 0 = all). */
   vtkSetMacro(MaximumSpreadSize, int);
   vtkGetMacro(MaximumSpreadSize, int);
@@ -207,6 +219,7 @@ protected:
   double ResidualThreshold = 0.0;
   double SameSideTolerance = 3.0;
   double SheetGapRatio = 2.0;
+  double SheetGapNoiseWidths = 0.75;
   int MaximumSpreadSize = 96;
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;

@@ -78,6 +78,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Mls.ResidualThreshold = this->ResidualThreshold;
   parameters.Mls.SameSideTolerance = this->SameSideTolerance;
   parameters.Mls.SheetGapRatio = this->SheetGapRatio;
+  parameters.Mls.SheetGapNoiseWidths = this->SheetGapNoiseWidths;
   parameters.Mls.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.Mls.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
   parameters.Mls.KeepNoiseWidths = this->KeepNoiseWidths;
@@ -205,6 +206,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
   os << indent << "SameSideTolerance: " << this->SameSideTolerance << "\n";
   os << indent << "SheetGapRatio: " << this->SheetGapRatio << "\n";
+  os << indent << "SheetGapNoiseWidths: " << this->SheetGapNoiseWidths << "\n";
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";

@@ -141,6 +141,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Two sheets in one spread (the faces of a thin part): when the spread's heights over the point's plane, in increasing order, jump by more than this factor past the nearest quarter, only the points below the jump are fitted (default 2; 0 = off, the paper's kernel; otherwise above 1).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SheetGapNoiseWidths" command="SetSheetGapNoiseWidths" number_of_elements="1" default_values="0.75" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>The two-sheet test also splits at a smaller jump, above 1.5 times the height below it, when the jump is wider than this many estimated noise widths (default 0.75; 0 = the ratio alone; needs Sheet Gap Ratio). At low noise the far face of a thin part lies only a factor 1.5 to 2 above the near face's points; one noisy sheet never parts by that much. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MaximumSpreadSize" command="SetMaximumSpreadSize" number_of_elements="1" default_values="96" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Keep only this many points of a ball spread, the nearest to its centre (default 96; 0 = all; otherwise at least 6). Dense scans whose noise is much thicker than the spacing have spreads of hundreds of points: the nearest ones fit thin parts better and cost less.</Documentation>
@@ -191,7 +195,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MinimumSpreadSize"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MinimumSpreadSize"/>
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
@@ -393,6 +397,10 @@ Surface.
       <DoubleVectorProperty name="SheetGapRatio" command="SetSheetGapRatio" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Two sheets in one spread (the faces of a thin part): when the spread's heights over the point's plane, in increasing order, jump by more than this factor past the nearest quarter, only the points below the jump are fitted (default 2; 0 = off, the paper's kernel; otherwise above 1).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SheetGapNoiseWidths" command="SetSheetGapNoiseWidths" number_of_elements="1" default_values="0.75" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>The two-sheet test also splits at a smaller jump, above 1.5 times the height below it, when the jump is wider than this many estimated noise widths (default 0.75; 0 = the ratio alone; needs Sheet Gap Ratio). At low noise the far face of a thin part lies only a factor 1.5 to 2 above the near face's points; one noisy sheet never parts by that much. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MaximumSpreadSize" command="SetMaximumSpreadSize" number_of_elements="1" default_values="96" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>

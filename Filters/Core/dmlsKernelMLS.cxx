@@ -71,6 +71,30 @@ bool MayHoldRatioTwoGap(std::vector<double>& values, std::size_t from)
 }
 
 /**
+ * Whether the values from the `from`-th smallest up (already partitioned at
+ * `from`) may hold two neighbours, in increasing order, more than `gap` apart;
+ * false is exact. Such a pair leaves a bin of width gap / 2 empty between them.
+ */
+bool MayHoldGapWiderThan(const std::vector<double>& values, std::size_t from, double gap)
+{
+  const double lowest = values[from], width = 0.5 * gap;
+  std::uint64_t occupied = 0;
+  for (std::size_t t = from; t < values.size(); ++t)
+  {
+    const double bin = (values[t] - lowest) / width;
+    if (!(bin < 64.0))
+    {
+      return true;
+    }
+    occupied |= std::uint64_t(1) << static_cast<int>(bin);
+  }
+  return (occupied & (occupied + 1)) != 0;
+}
+
+/** The smallest jump the noise rule of the two-sheet test accepts, as a ratio. */
+constexpr double NoiseGapRatio = 1.5;
+
+/**
  * Plane + height-polynomial fit to `neighbors` (positions in `source`), projecting x.
  * With equal weights the plane is the exact minimiser of the MLS plane energy,
  * so no non-linear iteration is needed.
@@ -80,7 +104,8 @@ Fit FitAndProject(const Vec3& x,
   const std::vector<Vec3>& source,
   double radius,
   const MlsParameters& parameters,
-  bool splitSheets = true)
+  bool splitSheets = true,
+  double noise = 0.0)
 {
   Fit fit;
   fit.Position = x;
@@ -138,10 +163,13 @@ Fit FitAndProject(const Vec3& x,
       static_cast<std::size_t>(std::max(6, parameters.MinimumPointsQuadratic)), (m + 3) / 4);
     double cut = 0.0;
     double widest = parameters.SheetGapRatio;
+    const double noiseGap = parameters.SheetGapNoiseWidths * noise;
     sorted = heights;
-    // The screen is exact for jumps above 2; smaller ratios always sort.
+    // The screens are exact (for ratios above 2 and for the noise gap); a
+    // smaller ratio always sorts.
     if (smallest < m &&
-      (parameters.SheetGapRatio < 2.0 || MayHoldRatioTwoGap(sorted, smallest - 1)))
+      (parameters.SheetGapRatio < 2.0 || MayHoldRatioTwoGap(sorted, smallest - 1) ||
+        (noiseGap > 0.0 && MayHoldGapWiderThan(sorted, smallest - 1, noiseGap))))
     {
       std::sort(sorted.begin(), sorted.end());
       for (std::size_t k = smallest; k < m; ++k)
@@ -151,6 +179,21 @@ Fit FitAndProject(const Vec3& x,
         {
           widest = above / below;
           cut = above;
+        }
+      }
+      // No jump by the ratio: the widest one above both the noise gap and
+      // the smaller ratio.
+      if (cut == 0.0 && noiseGap > 0.0)
+      {
+        double widestGap = noiseGap;
+        for (std::size_t k = smallest; k < m; ++k)
+        {
+          const double below = sorted[k - 1], above = sorted[k];
+          if (above > NoiseGapRatio * below && above - below > widestGap)
+          {
+            widestGap = above - below;
+            cut = above;
+          }
         }
       }
     }
@@ -789,6 +832,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("SheetGapRatio must be 0 (off) or a finite number > 1");
   }
+  if (!(this->SheetGapNoiseWidths >= 0.0) || !std::isfinite(this->SheetGapNoiseWidths))
+  {
+    throw InvalidParameterError("SheetGapNoiseWidths must be a finite number >= 0");
+  }
   if (!(this->KeepNoiseWidths >= 0.0 && this->KeepNoiseWidths <= 100.0))
   {
     throw InvalidParameterError("KeepNoiseWidths must lie in [0, 100]");
@@ -891,7 +938,8 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   NoiseEstimate noise;
   std::size_t cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
   const bool capFollowsNoise = cap > 0 && parameters.SpreadSizeNoiseFactor > 0.0;
-  if (capFollowsNoise || parameters.KeepNoiseWidths > 0.0)
+  if (capFollowsNoise || parameters.KeepNoiseWidths > 0.0 ||
+    (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
   {
     const KdTree allTree(points);
     noise = EstimateNoise(points, allTree, parameters, NoiseSampleCount);
@@ -1126,8 +1174,8 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
               spread = &sameSideSpread;
             }
           }
-          const Fit fit =
-            FitAndProject(current[i], *spread, current, result.SpreadRadius[s], parameters);
+          const Fit fit = FitAndProject(
+            current[i], *spread, current, result.SpreadRadius[s], parameters, true, noise.Noise);
           next[i] = fit.Position;
           result.Normals[i] = fit.Normal;
           result.FitDegree[i] = fit.Degree;

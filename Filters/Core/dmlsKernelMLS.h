@@ -112,6 +112,14 @@ struct MlsParameters
    * fitted (0 = off: the paper's kernel). Measured in the README.
    */
   double SheetGapRatio = 2.0;
+  /**
+   * The same test also splits at a smaller jump, above 1.5 times the height
+   * below it, when the jump is wider than this many estimated noise widths
+   * (0 = the ratio alone). Within one noisy sheet the sorted heights never
+   * part by that much; at low noise the far face of a thin part lies only a
+   * factor 1.5 to 2 above the near one's highest points. Needs SheetGapRatio.
+   */
+  double SheetGapNoiseWidths = 0.75;
   bool DropOutliers = true;
   int Threads = 0;
 

@@ -5,8 +5,10 @@
 // across thread counts. Tolerances are the measured levels plus a margin.
 #include "BenchmarkCases.h"
 
+#include "dmlsBigBallClassifier.h"
 #include "dmlsPipeline.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -133,6 +135,26 @@ double KnnRatio(const dmlsbench::GroundTruth& truth, const dmlsbench::NoisyCase&
   for (std::size_t i = 0; i < c.Points.size(); ++i)
     output.push_back(cloud.ToInputFrame(r.Positions[cloud.InputToUnique[i]]));
   return Evaluate(truth, c, output, c.Kind).Ratio;
+}
+/** 99th percentile of the distances to the truth of the points whose nearest true point lies
+ * where the solid is thinner than `thin`. */
+double ThinP99(const dmlsbench::GroundTruth& truth,
+  const std::vector<dmls::Vec3>& points,
+  double thin)
+{
+  std::vector<dmls::Vec3> closest;
+  const std::vector<double> distances = truth.Distances(points, 0, &closest);
+  const std::vector<double> thickness =
+    truth.Thickness(closest, truth.OutwardNormals(closest), thin);
+  std::vector<double> inThin;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (thickness[i] < thin)
+      inThin.push_back(distances[i]);
+  if (inThin.empty())
+    return 0.0;
+  const std::size_t at = (inThin.size() - 1) * 99 / 100;
+  std::nth_element(inThin.begin(), inThin.begin() + at, inThin.end());
+  return inThin[at];
 }
 } // namespace
 
@@ -264,6 +286,58 @@ int main(int argc, char* argv[])
       margin.TrueLost / std::max(1e-9, bare.TrueLost),
       0.5);
     Check(margin.Ratio <= 0.55, "elephant 60K sigma 1 %: RMS ratio", margin.Ratio, 0.55);
+  }
+  {
+    // Thin parts at low noise (bunny00's ears, sigma = 0.25 %, a third of the
+    // spacing): where the solid is thinner than 4 spacings a spread reaches
+    // the far face, which sits only 1.5-2x above the near face's highest
+    // points. A split at a jump of under 2x that is wider than 0.75 noise
+    // widths keeps the far face out. Measured: 99th-percentile error there
+    // 0.83 of the noisy input's, 0.96 with the ratio-2 split alone (the
+    // benchmark's thin-part column, thin by its reference samples: 0.98 / 1.03).
+    const dmlsbench::GroundTruth truth(folder + "/bunny00.off");
+    dmlsbench::CaseSpec spec;
+    spec.Samples = 20000;
+    spec.NoiseFraction = 0.0025;
+    spec.Seed = 1;
+    const dmlsbench::NoisyCase quiet = truth.Make(spec);
+    std::vector<double> xyz;
+    for (const auto& p : quiet.Points)
+      xyz.insert(xyz.end(), p.begin(), p.end());
+    const std::vector<double> spacing = dmls::MeanNeighborDistances(quiet.Points, 6, 0);
+    double mean = 0.0;
+    for (double d : spacing)
+      mean += d / spacing.size();
+    const double thin = 4.0 * mean;
+    const double noisy = ThinP99(truth, quiet.Points, thin);
+    auto smoothedThinP99 = [&](double sheetGapNoiseWidths)
+    {
+      dmls::PipelineParameters parameters;
+      parameters.Mls.SheetGapNoiseWidths = sheetGapNoiseWidths;
+      const dmls::SmoothingResult r =
+        dmls::SmoothPointCloud(xyz.data(), quiet.Points.size(), parameters);
+      std::vector<dmls::Vec3> output;
+      for (std::size_t i = 0; i < quiet.Points.size(); ++i)
+      {
+        const auto u = r.Cloud.InputToUnique[i];
+        if (u >= 0 && r.Smoothed.Kept[u])
+          output.push_back(r.Cloud.ToInputFrame(r.Smoothed.Positions[u]));
+      }
+      return ThinP99(truth, output, thin);
+    };
+    const double defaults = smoothedThinP99(dmls::MlsParameters().SheetGapNoiseWidths);
+    const double ratioOnly = smoothedThinP99(0.0);
+    std::printf(
+      "bunny00 20K sigma 0.25 %%: thin-part p99 / noisy p99: %.3f defaults, %.3f with the "
+      "ratio split alone\n",
+      defaults / noisy,
+      ratioOnly / noisy);
+    Check(
+      defaults <= noisy, "bunny00 20K sigma 0.25 %: thin-part p99 / noisy", defaults / noisy, 1.0);
+    Check(defaults <= 0.93 * ratioOnly,
+      "bunny00 20K sigma 0.25 %: thin-part p99, defaults / ratio split alone",
+      defaults / ratioOnly,
+      0.93);
   }
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;

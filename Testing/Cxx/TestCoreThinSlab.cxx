@@ -133,11 +133,15 @@ int main()
     literal.Mls.SheetGapRatio = 0.0;
     literal.Mls.SameSideTolerance = 0.0;
     const double paper = SmoothedRms(cloud, literal, inputRms);
+    dmls::PipelineParameters ratioOnly;
+    ratioOnly.Mls.SheetGapNoiseWidths = 0.0;
+    const double ratioSplit = SmoothedRms(cloud, ratioOnly, inputRms);
     const std::string tag = "slab sigma " + std::to_string(sigma).substr(0, 6) + ": ";
-    std::printf("%sinput RMS %.5f, paper's kernel %.5f, defaults %.5f\n",
+    std::printf("%sinput RMS %.5f, paper's kernel %.5f, ratio-only split %.5f, defaults %.5f\n",
       tag.c_str(),
       inputRms,
       paper,
+      ratioSplit,
       defaults);
     // Measured: 0.40 and 0.82 of the paper's kernel's RMS, 0.62 and 1.18 of
     // the input's. Half a spacing of noise blurs the gap between the faces

@@ -202,6 +202,7 @@ dmls::PipelineParameters MakeParameters(ByteReader& input, int& secondThreads)
   mls.ResidualThreshold = (b & 16) ? 3.0 : 0.0;
   mls.SameSideTolerance = (c & 2) ? 0.0 : 3.0;
   mls.SheetGapRatio = (c & 1) ? 0.0 : 2.0;
+  mls.SheetGapNoiseWidths = (c & 32) ? 0.0 : 0.75;
   mls.MaximumSpreadSize = (b & 16) ? 8 : 96;
   mls.SpreadSizeNoiseFactor = (c & 8) ? 0.0 : 20.0;
   mls.KeepNoiseWidths = (c & 64) ? 0.0 : 4.0;

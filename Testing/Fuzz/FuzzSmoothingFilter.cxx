@@ -172,6 +172,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetResidualThreshold(parameters.Mls.ResidualThreshold);
   filter->SetSameSideTolerance(parameters.Mls.SameSideTolerance);
   filter->SetSheetGapRatio(parameters.Mls.SheetGapRatio);
+  filter->SetSheetGapNoiseWidths(parameters.Mls.SheetGapNoiseWidths);
   filter->SetMaximumSpreadSize(parameters.Mls.MaximumSpreadSize);
   filter->SetSpreadSizeNoiseFactor(parameters.Mls.SpreadSizeNoiseFactor);
   filter->SetKeepNoiseWidths(parameters.Mls.KeepNoiseWidths);
