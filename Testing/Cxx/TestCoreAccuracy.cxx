@@ -66,21 +66,27 @@ Measure Evaluate(const dmlsbench::GroundTruth& truth,
   return m;
 }
 
-Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
-  const dmlsbench::NoisyCase& c,
-  int threads,
-  std::vector<dmls::Vec3>* positions = nullptr,
+/** The defaults on `threads` threads, with the two options the tests switch. */
+dmls::PipelineParameters Parameters(int threads,
   bool removeFloating = false,
   bool keepMargin = true)
 {
-  std::vector<double> xyz;
-  for (const auto& p : c.Points)
-    xyz.insert(xyz.end(), p.begin(), p.end());
   dmls::PipelineParameters parameters;
   parameters.Classifier.Threads = parameters.Cocone.Threads = parameters.Mls.Threads = threads;
   parameters.Mls.RemoveFloatingPoints = removeFloating;
   if (!keepMargin)
     parameters.Mls.KeepNoiseWidths = 0.0;
+  return parameters;
+}
+
+Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
+  const dmlsbench::NoisyCase& c,
+  const dmls::PipelineParameters& parameters,
+  std::vector<dmls::Vec3>* positions = nullptr)
+{
+  std::vector<double> xyz;
+  for (const auto& p : c.Points)
+    xyz.insert(xyz.end(), p.begin(), p.end());
   const dmls::SmoothingResult r = dmls::SmoothPointCloud(xyz.data(), c.Points.size(), parameters);
   std::vector<dmls::Vec3> output, normals;
   std::vector<std::uint8_t> kind;
@@ -117,8 +123,8 @@ std::pair<Measure, bool> RunOnOneAndTwoThreads(const dmlsbench::GroundTruth& tru
   bool removeFloating = false)
 {
   std::vector<dmls::Vec3> oneThread, twoThreads;
-  const Measure m = RunDelaunayMLS(truth, c, 1, &oneThread, removeFloating);
-  RunDelaunayMLS(truth, c, 2, &twoThreads, removeFloating);
+  const Measure m = RunDelaunayMLS(truth, c, Parameters(1, removeFloating), &oneThread);
+  RunDelaunayMLS(truth, c, Parameters(2, removeFloating), &twoThreads);
   return { m, oneThread == twoThreads };
 }
 
@@ -194,13 +200,13 @@ int main(int argc, char* argv[])
     // Orientation where the noisy band is thicker than the spacing (sigma = 1 %).
     // Measured: 8.2 % and 3.5 % inward (per-point inside directions alone: 19 % and 35 %).
     spec.NoiseFraction = 0.01;
-    const Measure rough = RunDelaunayMLS(truth, truth.Make(spec), 0);
+    const Measure rough = RunDelaunayMLS(truth, truth.Make(spec), Parameters(0));
     Check(rough.Inward <= 0.12, model + ": sigma 1 %, normals pointing inward", rough.Inward, 0.12);
     spec.NoiseFraction = 0.005;
 
     spec.UniformOutliers = 0.02;
     const dmlsbench::NoisyCase outliers = truth.Make(spec);
-    const Measure o = RunDelaunayMLS(truth, outliers, 0);
+    const Measure o = RunDelaunayMLS(truth, outliers, Parameters(0));
     // Measured (15K points): ratio 0.51 / 0.46, 31 % / 25 % of uniform outliers survive
     // (most projected onto the surface), no true point lost.
     Check(o.Ratio <= 0.58, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.58);
@@ -217,7 +223,7 @@ int main(int argc, char* argv[])
     // 15 % / 37 %, true points lost 0.57 % / 0.25 % (triceratops / bunny00).
     spec.ClusteredOutliers = 0.01;
     const dmlsbench::NoisyCase clustered = truth.Make(spec);
-    const Measure kept = RunDelaunayMLS(truth, clustered, 0);
+    const Measure kept = RunDelaunayMLS(truth, clustered, Parameters(0));
     const auto [f, floatingSameForThreads] = RunOnOneAndTwoThreads(truth, clustered, true);
     std::printf("%s: clustered outliers, defaults: ratio %.3f, clustered surviving %.3f\n",
       model.c_str(),
@@ -271,8 +277,8 @@ int main(int argc, char* argv[])
     spec.NoiseFraction = 0.01;
     spec.Seed = 3;
     const dmlsbench::NoisyCase thick = truth.Make(spec);
-    const Measure margin = RunDelaunayMLS(truth, thick, 0);
-    const Measure bare = RunDelaunayMLS(truth, thick, 0, nullptr, false, false);
+    const Measure margin = RunDelaunayMLS(truth, thick, Parameters(0));
+    const Measure bare = RunDelaunayMLS(truth, thick, Parameters(0, false, false));
     std::printf("elephant 60K, sigma 1 %%: true points lost %.4f with the keep margin, %.4f "
                 "without; ratio %.3f / %.3f\n",
       margin.TrueLost,
@@ -301,9 +307,6 @@ int main(int argc, char* argv[])
     spec.NoiseFraction = 0.0025;
     spec.Seed = 1;
     const dmlsbench::NoisyCase quiet = truth.Make(spec);
-    std::vector<double> xyz;
-    for (const auto& p : quiet.Points)
-      xyz.insert(xyz.end(), p.begin(), p.end());
     const std::vector<double> spacing = dmls::MeanNeighborDistances(quiet.Points, 6, 0);
     double mean = 0.0;
     for (double d : spacing)
@@ -312,17 +315,10 @@ int main(int argc, char* argv[])
     const double noisy = ThinP99(truth, quiet.Points, thin);
     auto smoothedThinP99 = [&](double sheetGapNoiseWidths)
     {
-      dmls::PipelineParameters parameters;
+      dmls::PipelineParameters parameters = Parameters(0);
       parameters.Mls.SheetGapNoiseWidths = sheetGapNoiseWidths;
-      const dmls::SmoothingResult r =
-        dmls::SmoothPointCloud(xyz.data(), quiet.Points.size(), parameters);
       std::vector<dmls::Vec3> output;
-      for (std::size_t i = 0; i < quiet.Points.size(); ++i)
-      {
-        const auto u = r.Cloud.InputToUnique[i];
-        if (u >= 0 && r.Smoothed.Kept[u])
-          output.push_back(r.Cloud.ToInputFrame(r.Smoothed.Positions[u]));
-      }
+      RunDelaunayMLS(truth, quiet, parameters, &output);
       return ThinP99(truth, output, thin);
     };
     const double defaults = smoothedThinP99(dmls::MlsParameters().SheetGapNoiseWidths);
