@@ -832,9 +832,9 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("SheetGapRatio must be 0 (off) or a finite number > 1");
   }
-  if (!(this->SheetGapNoiseWidths >= 0.0) || !std::isfinite(this->SheetGapNoiseWidths))
+  if (!(this->SheetGapNoiseWidths >= 0.0 && this->SheetGapNoiseWidths <= 100.0))
   {
-    throw InvalidParameterError("SheetGapNoiseWidths must be a finite number >= 0");
+    throw InvalidParameterError("SheetGapNoiseWidths must lie in [0, 100]");
   }
   if (!(this->KeepNoiseWidths >= 0.0 && this->KeepNoiseWidths <= 100.0))
   {
