@@ -345,6 +345,15 @@ const std::vector<Group>& Groups()
           nullptr,
           [](const std::string&, const std::string&, Filter* f, Settings&)
           { f->ManifoldSurfaceOn(); } },
+        { "--maximum-hole-edges",
+          nullptr,
+          "N",
+          "close the holes of a manifold surface (the final surface, or with --manifold-surface) "
+          "bounded by at most N edges; 0 = none",
+          "MaximumHoleEdges",
+          [](Filter* f) { return Shown(f->GetMaximumHoleEdges()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetMaximumHoleEdges(Integer(o, v, 0, 1000)); } },
         { "--sparse-sample-factor",
           nullptr,
           "F",

@@ -64,6 +64,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Cocone.EdgeSpacingFactor = this->EdgeSpacingFactor;
   parameters.Cocone.MinimumComponentFraction = this->MinimumComponentFraction;
   parameters.Cocone.Manifold = this->ManifoldSurface;
+  parameters.Cocone.MaximumHoleEdges = this->MaximumHoleEdges;
   parameters.Cocone.Threads = this->NumberOfThreads;
   parameters.Mls.Spread = static_cast<dmls::SpreadMode>(this->SpreadMode != 0);
   parameters.Mls.Center = static_cast<dmls::SpreadCenter>(this->SpreadCenter != 0);
@@ -184,6 +185,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EdgeSpacingFactor: " << this->EdgeSpacingFactor << "\n";
   os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
   os << indent << "ManifoldSurface: " << (this->ManifoldSurface ? "On" : "Off") << "\n";
+  os << indent << "MaximumHoleEdges: " << this->MaximumHoleEdges << "\n";
   os << indent << "SpreadScale: " << this->SpreadScale << "\n";
   os << indent << "SampleSide: " << (this->SampleSide == INNER_BALLS ? "InnerBalls" : "OuterBalls")
      << "\n";

@@ -219,6 +219,17 @@ public:
 
   ///@{
   /**
+   * With a manifold surface (ManifoldSurface, and always for the final
+   * surface): close the holes bounded by at most this many edges, each by its
+   * shortest diagonals (default 8; 0 = none). The greedy selection leaves
+   * small holes where no candidate triangle fits both neighbours.
+   */
+  vtkSetClampMacro(MaximumHoleEdges, int, 0, 1000);
+  vtkGetMacro(MaximumHoleEdges, int);
+  ///@}
+
+  ///@{
+  /**
    * Spread of a surface vertex: its 1-ring (ONE_RING, the paper's literal
    * reading) or every kept point within its spread radius (BALL, default).
    */
@@ -446,6 +457,7 @@ protected:
   double MinimumComponentFraction = 0.05;
   double SpreadScale = 1.0;
   bool ManifoldSurface = false;
+  int MaximumHoleEdges = 8;
   double CoconeAngle = 22.5;
   double MaximumEdgeFactor = 0.0;
   int SpreadMode = BALL;

@@ -51,6 +51,7 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
   parameters.EdgeSpacingFactor = this->EdgeSpacingFactor;
   parameters.MinimumComponentFraction = this->MinimumComponentFraction;
   parameters.Manifold = this->ManifoldSurface;
+  parameters.MaximumHoleEdges = this->MaximumHoleEdges;
   parameters.Threads = this->NumberOfThreads;
   try
   {
@@ -142,5 +143,6 @@ void vtkDelaunayPreliminarySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EdgeSpacingFactor: " << this->EdgeSpacingFactor << "\n";
   os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
   os << indent << "ManifoldSurface: " << (this->ManifoldSurface ? "On" : "Off") << "\n";
+  os << indent << "MaximumHoleEdges: " << this->MaximumHoleEdges << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -98,6 +98,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * With a manifold surface (ManifoldSurface, and always for the final
+   * surface): close the holes bounded by at most this many edges, each by its
+   * shortest diagonals (default 8; 0 = none). The greedy selection leaves
+   * small holes where no candidate triangle fits both neighbours.
+   */
+  vtkSetClampMacro(MaximumHoleEdges, int, 0, 1000);
+  vtkGetMacro(MaximumHoleEdges, int);
+  ///@}
+
+  ///@{
   /** Threads (0 = every core, default). */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
@@ -118,6 +129,7 @@ protected:
   double EdgeSpacingFactor = 3.0;
   double MinimumComponentFraction = 0.05;
   bool ManifoldSurface = false;
+  int MaximumHoleEdges = 8;
   int NumberOfThreads = 0;
 
 private:

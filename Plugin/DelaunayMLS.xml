@@ -89,6 +89,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <BooleanDomain name="bool"/>
         <Documentation>Keep at most two triangles per edge, those best aligned with the pole vectors first, so the surface is edge-manifold (default off: the preliminary surface's edges only feed the kernel). The Final Surface is always made this way.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaximumHoleEdges" command="SetMaximumHoleEdges" number_of_elements="1" default_values="8" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>With a manifold surface (Manifold Surface, and always for the Final Surface): close the holes bounded by at most this many edges, each by its shortest diagonals, never reusing an edge of the surface (default 8; 0 = none). The greedy selection leaves small holes where no candidate triangle fits both neighbours.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SpreadMode" command="SetSpreadMode" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum"><Entry value="0" text="One Ring"/><Entry value="1" text="Ball"/></EnumerationDomain>
         <Documentation>Spread of a surface vertex: Ball (default) uses every kept point within its spread radius; One Ring uses its neighbours on the preliminary surface (the paper's literal reading, which smooths little: about 7 points for a 6-coefficient quadratic).</Documentation>
@@ -189,7 +193,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </PropertyGroup>
       <PropertyGroup label="Preliminary Surface">
         <Property name="SampleSide"/><Property name="CoconeAngle"/><Property name="MaximumEdgeFactor"/>
-        <Property name="SparseSampleFactor"/><Property name="EdgeSpacingFactor"/><Property name="MinimumComponentFraction"/><Property name="ManifoldSurface"/>
+        <Property name="SparseSampleFactor"/><Property name="EdgeSpacingFactor"/><Property name="MinimumComponentFraction"/><Property name="ManifoldSurface"/><Property name="MaximumHoleEdges"/>
       </PropertyGroup>
       <PropertyGroup label="Delaunay-Kernel MLS">
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
@@ -315,6 +319,10 @@ All Points to reconstruct a surface from already smoothed points (the paper's Fi
       <IntVectorProperty name="ManifoldSurface" command="SetManifoldSurface" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Keep at most two triangles per edge, those best aligned with the pole vectors first, so the surface is edge-manifold (default off: the preliminary surface's edges only feed the kernel). Turn it on for a final reconstruction of smoothed points.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumHoleEdges" command="SetMaximumHoleEdges" number_of_elements="1" default_values="8" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>With a manifold surface (Manifold Surface, and always for the Final Surface): close the holes bounded by at most this many edges, each by its shortest diagonals, never reusing an edge of the surface (default 8; 0 = none). The greedy selection leaves small holes where no candidate triangle fits both neighbours.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>

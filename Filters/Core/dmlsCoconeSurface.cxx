@@ -9,6 +9,7 @@
 #include "dmlsPreparedCloud.h"
 
 #include <algorithm>
+#include <limits>
 #include <unordered_map>
 
 namespace dmls
@@ -23,6 +24,143 @@ Vec3 Normalized(const Vec3& v)
   return length > 0.0 ? (1.0 / length) * v : Vec3{ 0.0, 0.0, 0.0 };
 }
 
+std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b)
+{
+  return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+}
+
+/**
+ * Close the holes of an edge-manifold triangle set bounded by a simple loop of
+ * at most `maximumEdges` boundary edges from at least all but one different
+ * triangles (the boundary of an isolated strip of k triangles has k + 2
+ * edges: it is not mistaken for a hole, nor is a lone triangle). Ears with the
+ * shortest new diagonal go first; a hole whose triangulation would need an
+ * edge the surface already has stays open. `edgeUse` counts triangles per edge.
+ * Returns whether a hole was closed.
+ */
+bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
+  std::unordered_map<std::uint64_t, std::uint8_t>& edgeUse,
+  const std::vector<Vec3>& points,
+  std::size_t maximumEdges)
+{
+  // Boundary edges in the triangles' order (deterministic), with their triangle.
+  std::unordered_map<std::uint32_t, std::vector<std::pair<std::uint32_t, std::size_t>>> boundary;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> starts;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      if (edgeUse[EdgeKey(a, b)] == 1)
+      {
+        boundary[a].emplace_back(b, t);
+        boundary[b].emplace_back(a, t);
+        starts.emplace_back(a, b);
+      }
+    }
+  }
+  bool anyClosed = false;
+  std::unordered_map<std::uint32_t, std::uint8_t> visited;
+  std::vector<std::uint32_t> loop;
+  std::vector<std::size_t> sides;
+  std::vector<std::array<std::uint32_t, 3>> fill;
+  for (const auto& start : starts)
+  {
+    if (visited[start.first] || visited[start.second])
+    {
+      continue;
+    }
+    // Walk the loop through vertices with exactly two boundary neighbours.
+    loop.assign(1, start.first);
+    sides.clear();
+    std::uint32_t previous = start.first, current = start.second;
+    bool simple = boundary[start.first].size() == 2;
+    for (const auto& n : boundary[start.first])
+    {
+      if (n.first == start.second)
+      {
+        sides.push_back(n.second);
+      }
+    }
+    while (simple && current != start.first && loop.size() <= maximumEdges)
+    {
+      const auto& around = boundary[current];
+      if (around.size() != 2)
+      {
+        simple = false;
+        break;
+      }
+      loop.push_back(current);
+      const auto& next = around[0].first == previous ? around[1] : around[0];
+      sides.push_back(next.second);
+      previous = current;
+      current = next.first;
+    }
+    for (std::uint32_t v : loop)
+    {
+      visited[v] = 1;
+    }
+    std::sort(sides.begin(), sides.end());
+    const auto distinct =
+      static_cast<std::size_t>(std::unique(sides.begin(), sides.end()) - sides.begin());
+    if (!simple || current != start.first || loop.size() < 3 || loop.size() > maximumEdges ||
+      distinct + 1 < loop.size())
+    {
+      continue;
+    }
+    fill.clear();
+    std::vector<std::uint64_t> diagonals;
+    bool closed = true;
+    while (loop.size() > 3)
+    {
+      std::size_t best = loop.size();
+      double shortest = std::numeric_limits<double>::max();
+      for (std::size_t i = 0; i < loop.size(); ++i)
+      {
+        const std::uint32_t a = loop[(i + loop.size() - 1) % loop.size()];
+        const std::uint32_t b = loop[(i + 1) % loop.size()];
+        const std::uint64_t diagonal = EdgeKey(a, b);
+        const auto used = edgeUse.find(diagonal);
+        if ((used != edgeUse.end() && used->second > 0) ||
+          std::find(diagonals.begin(), diagonals.end(), diagonal) != diagonals.end())
+        {
+          continue;
+        }
+        const double length = Distance(points[a], points[b]);
+        if (length < shortest)
+        {
+          shortest = length;
+          best = i;
+        }
+      }
+      if (best == loop.size())
+      {
+        closed = false;
+        break;
+      }
+      const std::uint32_t a = loop[(best + loop.size() - 1) % loop.size()];
+      const std::uint32_t b = loop[(best + 1) % loop.size()];
+      fill.push_back({ a, loop[best], b });
+      diagonals.push_back(EdgeKey(a, b));
+      loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(best));
+    }
+    if (!closed)
+    {
+      continue;
+    }
+    fill.push_back({ loop[0], loop[1], loop[2] });
+    anyClosed = true;
+    for (const auto& t : fill)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ++edgeUse[EdgeKey(t[k], t[(k + 1) % 3])];
+      }
+      triangles.push_back(t);
+    }
+  }
+  return anyClosed;
+}
 } // namespace
 
 void CoconeParameters::Validate() const
@@ -43,6 +181,10 @@ void CoconeParameters::Validate() const
     (this->SparseSampleFactor > 0.0 && this->SparseSampleFactor < 1.0))
   {
     throw InvalidParameterError("SparseSampleFactor must be 0 (off) or a finite number >= 1");
+  }
+  if (this->MaximumHoleEdges < 0)
+  {
+    throw InvalidParameterError("MaximumHoleEdges must be 0 (off) or more");
   }
   if (this->SparseSampleNeighbors < 0)
   {
@@ -364,6 +506,18 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
           ++edgeUse[k];
         }
         kept.push_back(tri);
+      }
+    }
+    if (parameters.MaximumHoleEdges >= 3)
+    {
+      // Closing a hole can leave its neighbour's loop simple: a few rounds.
+      for (int round = 0; round < 4; ++round)
+      {
+        if (!CloseSmallHoles(
+              kept, edgeUse, samplePoints, static_cast<std::size_t>(parameters.MaximumHoleEdges)))
+        {
+          break;
+        }
       }
     }
     candidates.swap(kept);

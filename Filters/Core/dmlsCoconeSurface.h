@@ -65,6 +65,13 @@ struct CoconeParameters
    * best with the pole vectors of their vertices: an edge-manifold surface.
    */
   bool Manifold = false;
+  /**
+   * With Manifold: close the holes bounded by at most this many edges (0 =
+   * none). The greedy selection leaves small holes where no candidate fits
+   * both neighbours; each closed hole is triangulated by its shortest
+   * diagonals, never reusing an edge of the surface.
+   */
+  int MaximumHoleEdges = 8;
   int Threads = 0;
 
   void Validate() const;

@@ -272,38 +272,62 @@ int main()
     "smoothing moves the surface towards the sphere");
 
   // The final surface (Cocone of the smoothed points) is edge-manifold and close
-  // to the sphere. Measured: 89 % of its edges are interior, RMS 0.6 sigma.
+  // to the sphere, its small holes closed. Measured: 95 % of its edges are
+  // interior (89 % with MaximumHoleEdges 0: closing removes 40 % of the
+  // boundary edges), RMS 0.6 sigma.
   {
+    struct EdgeCounts
+    {
+      std::size_t Edges = 0, Interior = 0, Overfull = 0;
+    };
+    auto countEdges = [](vtkPolyData* surface)
+    {
+      std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+      vtkNew<vtkIdList> cell;
+      vtkCellArray* polys = surface->GetPolys();
+      for (polys->InitTraversal(); polys->GetNextCell(cell);)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % 3);
+          ++edges[{ std::min(a, b), std::max(a, b) }];
+        }
+      }
+      EdgeCounts counts;
+      counts.Edges = edges.size();
+      for (const auto& e : edges)
+      {
+        counts.Interior += e.second == 2;
+        counts.Overfull += e.second > 2;
+      }
+      return counts;
+    };
     vtkNew<vtkDelaunayMLSSmoothing> withFinal;
     withFinal->SetInputData(cloud);
     withFinal->GenerateFinalSurfaceOn();
     withFinal->Update();
     vtkPolyData* finalSurface = withFinal->GetOutput(5);
-    std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
-    vtkNew<vtkIdList> cell;
-    vtkCellArray* polys = finalSurface->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(cell);)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % 3);
-        ++edges[{ std::min(a, b), std::max(a, b) }];
-      }
-    }
-    std::size_t interior = 0, overfull = 0;
-    for (const auto& e : edges)
-    {
-      interior += e.second == 2;
-      overfull += e.second > 2;
-    }
-    std::printf("final surface: %lld triangles, %zu edges, %zu interior, %zu with > 2 triangles\n",
+    const EdgeCounts closed = countEdges(finalSurface);
+    vtkNew<vtkDelaunayMLSSmoothing> withHoles;
+    withHoles->SetInputData(cloud);
+    withHoles->GenerateFinalSurfaceOn();
+    withHoles->SetMaximumHoleEdges(0);
+    withHoles->Update();
+    const EdgeCounts open = countEdges(withHoles->GetOutput(5));
+    std::printf("final surface: %lld triangles, %zu edges, %zu interior, %zu with > 2 triangles; "
+                "%zu of %zu interior without closing holes\n",
       static_cast<long long>(finalSurface->GetNumberOfPolys()),
-      edges.size(),
-      interior,
-      overfull);
-    Check(!edges.empty() && overfull == 0, "the final surface is edge-manifold");
-    Check(
-      interior >= 0.85 * edges.size(), "at least 85 % of the final surface's edges are interior");
+      closed.Edges,
+      closed.Interior,
+      closed.Overfull,
+      open.Interior,
+      open.Edges);
+    Check(closed.Edges > 0 && closed.Overfull == 0 && open.Overfull == 0,
+      "the final surface is edge-manifold, with and without closing holes");
+    Check(closed.Interior >= 0.92 * closed.Edges,
+      "at least 92 % of the final surface's edges are interior");
+    Check(closed.Edges - closed.Interior <= 0.7 * (open.Edges - open.Interior),
+      "closing small holes removes at least 30 % of the boundary edges");
     Check(SphereRms(finalSurface) < 0.7 * sigma,
       "the final surface lies within 0.7 sigma of the sphere");
   }

@@ -188,6 +188,8 @@ dmls::PipelineParameters MakeParameters(ByteReader& input, int& secondThreads)
   cocone.SparseSampleFactor = (c & 32) ? 0.0 : 3.0;
   cocone.EdgeSpacingFactor = (c & 32) ? 0.0 : 3.0;
   cocone.MinimumComponentFraction = (c & 64) ? 0.0 : 0.05;
+  cocone.Manifold = ((a ^ c) & 4) != 0;
+  cocone.MaximumHoleEdges = (b & 8) ? 0 : 8;
   cocone.Threads = threads;
 
   dmls::MlsParameters& mls = parameters.Mls;
