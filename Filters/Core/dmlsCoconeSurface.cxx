@@ -30,80 +30,196 @@ std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b)
 }
 
 /**
- * Close the holes of an edge-manifold triangle set bounded by a simple loop of
- * at most `maximumEdges` boundary edges from at least all but one different
- * triangles (the boundary of an isolated strip of k triangles has k + 2
- * edges: it is not mistaken for a hole, nor is a lone triangle). Ears with the
- * shortest new diagonal go first; a hole whose triangulation would need an
- * edge the surface already has stays open. `edgeUse` counts triangles per edge.
- * Returns whether a hole was closed.
+ * Close the holes of an edge-manifold triangle set whose boundary loop has at
+ * most `maximumEdges` edges and no vertex twice. The loop's edges must come
+ * from all but at most one different triangles: the boundary of an isolated
+ * strip of k triangles (k + 2 edges) or of a lone triangle is no hole. Ears
+ * with the shortest new diagonal go first; a hole whose triangulation would
+ * need an edge the surface already has stays open. `edgeUse` counts triangles
+ * per edge. Returns whether a hole was closed.
  */
 bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
   std::unordered_map<std::uint64_t, std::uint8_t>& edgeUse,
   const std::vector<Vec3>& points,
   std::size_t maximumEdges)
 {
-  // Boundary edges in the triangles' order (deterministic), with their triangle.
-  std::unordered_map<std::uint32_t, std::vector<std::pair<std::uint32_t, std::size_t>>> boundary;
+  // Orient the triangles consistently where the surface allows (a walk over
+  // shared edges): each boundary edge then has a direction, and where two
+  // holes touch at a vertex, a hole entered along one fan of triangles around
+  // the vertex is left along the other fan.
+  constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  const std::size_t count = triangles.size();
+  std::unordered_map<std::uint64_t, std::array<std::size_t, 2>> sharing;
+  sharing.reserve(3 * count);
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      auto& pair = sharing
+                     .try_emplace(EdgeKey(triangles[t][k], triangles[t][(k + 1) % 3]),
+                       std::array<std::size_t, 2>{ none, none })
+                     .first->second;
+      (pair[0] == none ? pair[0] : pair[1]) = t;
+    }
+  }
+  std::vector<std::int8_t> flipped(count, -1);
+  // Whether a -> b follows the winding of triangle t as oriented.
+  auto follows = [&](std::size_t t, std::uint32_t a, std::uint32_t b)
+  {
+    const auto& x = triangles[t];
+    const bool forward =
+      (x[0] == a && x[1] == b) || (x[1] == a && x[2] == b) || (x[2] == a && x[0] == b);
+    return forward != (flipped[t] == 1);
+  };
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < count; ++seed)
+  {
+    if (flipped[seed] >= 0)
+    {
+      continue;
+    }
+    flipped[seed] = 0;
+    stack.assign(1, seed);
+    while (!stack.empty())
+    {
+      const std::size_t t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        const auto& pair = sharing[EdgeKey(a, b)];
+        const std::size_t other = pair[0] == t ? pair[1] : pair[0];
+        if (other == none || flipped[other] >= 0)
+        {
+          continue;
+        }
+        flipped[other] = 0; // a neighbour runs the shared edge the other way
+        flipped[other] = follows(other, a, b) == follows(t, a, b) ? 1 : 0;
+        stack.push_back(other);
+      }
+    }
+  }
+  // Whether triangles `from` and `to` share a fan around vertex v.
+  std::vector<std::size_t> fan;
+  auto sameFan = [&](std::uint32_t v, std::size_t from, std::size_t to)
+  {
+    fan.assign(1, from);
+    for (std::size_t f = 0; f < fan.size(); ++f)
+    {
+      for (std::uint32_t x : triangles[fan[f]])
+      {
+        if (x == v)
+        {
+          continue;
+        }
+        for (std::size_t other : sharing[EdgeKey(v, x)])
+        {
+          if (other != none && std::find(fan.begin(), fan.end(), other) == fan.end())
+          {
+            fan.push_back(other);
+          }
+        }
+      }
+    }
+    return std::find(fan.begin(), fan.end(), to) != fan.end();
+  };
+  // Boundary edges, in the triangles' order (deterministic); at each end,
+  // whether the oriented triangle runs it away from that end.
+  struct End
+  {
+    std::uint32_t Other;
+    std::size_t Triangle;
+    bool Away;
+  };
   std::vector<std::pair<std::uint32_t, std::uint32_t>> starts;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
+  std::unordered_map<std::uint32_t, std::vector<End>> boundary;
+  for (std::size_t t = 0; t < count; ++t)
   {
     for (int k = 0; k < 3; ++k)
     {
       const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
       if (edgeUse[EdgeKey(a, b)] == 1)
       {
-        boundary[a].emplace_back(b, t);
-        boundary[b].emplace_back(a, t);
+        const bool along = follows(t, a, b);
+        boundary[a].push_back({ b, t, along });
+        boundary[b].push_back({ a, t, !along });
         starts.emplace_back(a, b);
       }
     }
   }
   bool anyClosed = false;
-  std::unordered_map<std::uint32_t, std::uint8_t> visited;
-  std::vector<std::uint32_t> loop;
+  std::unordered_map<std::uint64_t, std::uint8_t> walked;
+  std::vector<std::uint32_t> loop, repeated;
   std::vector<std::size_t> sides;
   std::vector<std::array<std::uint32_t, 3>> fill;
   for (const auto& start : starts)
   {
-    if (visited[start.first] || visited[start.second])
+    if (walked.count(EdgeKey(start.first, start.second)))
     {
       continue;
     }
-    // Walk the loop through vertices with exactly two boundary neighbours.
-    loop.assign(1, start.first);
+    loop.clear();
     sides.clear();
-    std::uint32_t previous = start.first, current = start.second;
-    bool simple = boundary[start.first].size() == 2;
-    for (const auto& n : boundary[start.first])
+    // Arrive at `at` along the edge from `from` (triangle `triangle`, run
+    // towards `at` when `forward`), and leave along the hole's next edge.
+    std::uint32_t from = start.first, at = start.second;
+    const End* first = nullptr;
+    for (const End& e : boundary[from])
     {
-      if (n.first == start.second)
-      {
-        sides.push_back(n.second);
-      }
+      first = e.Other == at ? &e : first;
     }
-    while (simple && current != start.first && loop.size() <= maximumEdges)
+    std::size_t triangle = first->Triangle;
+    bool forward = first->Away;
+    bool closedLoop = false;
+    while (loop.size() <= maximumEdges)
     {
-      const auto& around = boundary[current];
-      if (around.size() != 2)
+      walked[EdgeKey(from, at)] = 1;
+      loop.push_back(from);
+      sides.push_back(triangle);
+      const std::vector<End>& ends = boundary[at];
+      const End* next = nullptr;
+      if (ends.size() == 2)
       {
-        simple = false;
+        next = ends[0].Other == from && ends[0].Triangle == triangle ? &ends[1] : &ends[0];
+      }
+      else if (ends.size() == 4)
+      {
+        // Two holes touch at `at`: leave along the other fan, in the
+        // direction of travel.
+        for (const End& e : ends)
+        {
+          if ((e.Other != from || e.Triangle != triangle) && e.Away == forward &&
+            !sameFan(at, triangle, e.Triangle))
+          {
+            next = next ? nullptr : &e;
+            if (!next)
+            {
+              break;
+            }
+          }
+        }
+      }
+      if (!next)
+      {
         break;
       }
-      loop.push_back(current);
-      const auto& next = around[0].first == previous ? around[1] : around[0];
-      sides.push_back(next.second);
-      previous = current;
-      current = next.first;
+      if (at == start.first && next->Other == start.second)
+      {
+        closedLoop = true;
+        break;
+      }
+      from = at;
+      at = next->Other;
+      triangle = next->Triangle;
+      forward = next->Away;
     }
-    for (std::uint32_t v : loop)
-    {
-      visited[v] = 1;
-    }
+    repeated = loop;
+    std::sort(repeated.begin(), repeated.end());
     std::sort(sides.begin(), sides.end());
     const auto distinct =
       static_cast<std::size_t>(std::unique(sides.begin(), sides.end()) - sides.begin());
-    if (!simple || current != start.first || loop.size() < 3 || loop.size() > maximumEdges ||
+    if (!closedLoop || loop.size() < 3 || loop.size() > maximumEdges ||
+      std::adjacent_find(repeated.begin(), repeated.end()) != repeated.end() ||
       distinct + 1 < loop.size())
     {
       continue;
@@ -510,6 +626,14 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     }
     if (parameters.MaximumHoleEdges >= 3)
     {
+      // In canonical order: the candidates come in the Delaunay's cell order,
+      // which depends on the insertion order, and the closing depends on the
+      // triangles' order.
+      for (auto& tri : kept)
+      {
+        std::sort(tri.begin(), tri.end());
+      }
+      std::sort(kept.begin(), kept.end());
       // Closing a hole can leave its neighbour's loop simple: a few rounds.
       for (int round = 0; round < 4; ++round)
       {

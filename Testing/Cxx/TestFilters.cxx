@@ -272,8 +272,8 @@ int main()
     "smoothing moves the surface towards the sphere");
 
   // The final surface (Cocone of the smoothed points) is edge-manifold and close
-  // to the sphere, its small holes closed. Measured: 95 % of its edges are
-  // interior (89 % with MaximumHoleEdges 0: closing removes 40 % of the
+  // to the sphere, its small holes closed. Measured: 97.5 % of its edges are
+  // interior (92 % with MaximumHoleEdges 0: closing removes 68 % of the
   // boundary edges), RMS 0.6 sigma.
   {
     struct EdgeCounts
@@ -324,12 +324,41 @@ int main()
       open.Edges);
     Check(closed.Edges > 0 && closed.Overfull == 0 && open.Overfull == 0,
       "the final surface is edge-manifold, with and without closing holes");
-    Check(closed.Interior >= 0.92 * closed.Edges,
-      "at least 92 % of the final surface's edges are interior");
-    Check(closed.Edges - closed.Interior <= 0.7 * (open.Edges - open.Interior),
-      "closing small holes removes at least 30 % of the boundary edges");
+    Check(closed.Interior >= 0.95 * closed.Edges,
+      "at least 95 % of the final surface's edges are interior");
+    Check(closed.Edges - closed.Interior <= 0.5 * (open.Edges - open.Interior),
+      "closing small holes removes at least half of the boundary edges");
     Check(SphereRms(finalSurface) < 0.7 * sigma,
       "the final surface lies within 0.7 sigma of the sphere");
+  }
+
+  // The final surface does not depend on the thread count or the run: from
+  // 20,000 points on, the Delaunay insertion runs in parallel and its cell
+  // order varies, which the hole closing must not see.
+  {
+    vtkNew<vtkPolyData> large = NoisySphere(24000, sigma, 0, 13);
+    auto finalSurface = [&](int threads)
+    {
+      vtkNew<vtkDelaunayMLSSmoothing> run;
+      run->SetInputData(large);
+      run->GenerateFinalSurfaceOn();
+      run->SetNumberOfThreads(threads);
+      run->Update();
+      std::vector<vtkIdType> connectivity;
+      vtkNew<vtkIdList> cell;
+      vtkCellArray* polys = run->GetOutput(5)->GetPolys();
+      for (polys->InitTraversal(); polys->GetNextCell(cell);)
+      {
+        for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+        {
+          connectivity.push_back(cell->GetId(k));
+        }
+      }
+      return connectivity;
+    };
+    const std::vector<vtkIdType> one = finalSurface(1), two = finalSurface(2);
+    Check(!one.empty() && one == two && two == finalSurface(2),
+      "the final surface of 24,000 points is the same on 1 and 2 threads and in every run");
   }
 
   // The three stages wired by hand give the all-in-one result.
