@@ -66,6 +66,16 @@ Measure Evaluate(const dmlsbench::GroundTruth& truth,
   return m;
 }
 
+/** A case of `samples` points with noise `noise` (share of the diagonal), no outliers. */
+dmlsbench::CaseSpec Spec(std::size_t samples, double noise, std::uint64_t seed)
+{
+  dmlsbench::CaseSpec spec;
+  spec.Samples = samples;
+  spec.NoiseFraction = noise;
+  spec.Seed = seed;
+  return spec;
+}
+
 /** The defaults on `threads` threads, with the two options the tests switch. */
 dmls::PipelineParameters Parameters(int threads,
   bool removeFloating = false,
@@ -175,10 +185,7 @@ int main(int argc, char* argv[])
   for (const std::string model : { "triceratops", "bunny00" })
   {
     const dmlsbench::GroundTruth truth(folder + "/" + model + ".off");
-    dmlsbench::CaseSpec spec;
-    spec.Samples = 15000;
-    spec.NoiseFraction = 0.005;
-    spec.Seed = 3;
+    dmlsbench::CaseSpec spec = Spec(15000, 0.005, 3);
     const dmlsbench::NoisyCase clean = truth.Make(spec);
     const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, clean);
     // Measured at 15K points: 0.452 / 0.426 (triceratops / bunny00; 0.49-0.50 before ball
@@ -250,11 +257,8 @@ int main(int argc, char* argv[])
     // From 20,000 points on, the Delaunay insertion runs on several threads
     // (with TBB): the output must still not depend on the thread count.
     const dmlsbench::GroundTruth truth(folder + "/bunny00.off");
-    dmlsbench::CaseSpec spec;
-    spec.Samples = 30000;
-    spec.NoiseFraction = 0.005;
+    dmlsbench::CaseSpec spec = Spec(30000, 0.005, 5);
     spec.UniformOutliers = 0.02;
-    spec.Seed = 5;
     const dmlsbench::NoisyCase large = truth.Make(spec);
     const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, large);
     Check(sameForThreads,
@@ -272,10 +276,7 @@ int main(int argc, char* argv[])
     // 0.08 % lost with the margin, 1.0 % without; ratio 0.454 / 0.440 (the
     // kept tails are the input's worst points).
     const dmlsbench::GroundTruth truth(folder + "/elephant.off");
-    dmlsbench::CaseSpec spec;
-    spec.Samples = 60000;
-    spec.NoiseFraction = 0.01;
-    spec.Seed = 3;
+    dmlsbench::CaseSpec spec = Spec(60000, 0.01, 3);
     const dmlsbench::NoisyCase thick = truth.Make(spec);
     const Measure margin = RunDelaunayMLS(truth, thick, Parameters(0));
     const Measure bare = RunDelaunayMLS(truth, thick, Parameters(0, false, false));
@@ -302,10 +303,7 @@ int main(int argc, char* argv[])
     // 0.83 of the noisy input's, 0.96 with the ratio-2 split alone (the
     // benchmark's thin-part column, thin by its reference samples: 0.98 / 1.03).
     const dmlsbench::GroundTruth truth(folder + "/bunny00.off");
-    dmlsbench::CaseSpec spec;
-    spec.Samples = 20000;
-    spec.NoiseFraction = 0.0025;
-    spec.Seed = 1;
+    dmlsbench::CaseSpec spec = Spec(20000, 0.0025, 1);
     const dmlsbench::NoisyCase quiet = truth.Make(spec);
     const std::vector<double> spacing = dmls::MeanNeighborDistances(quiet.Points, 6, 0);
     double mean = 0.0;
