@@ -24,6 +24,7 @@ Vec3 Normalized(const Vec3& v)
   return length > 0.0 ? (1.0 / length) * v : Vec3{ 0.0, 0.0, 0.0 };
 }
 
+/** One key per undirected edge. */
 std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b)
 {
   return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
@@ -63,14 +64,14 @@ bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     }
   }
   std::vector<std::int8_t> flipped(count, -1);
-  // Whether a -> b follows the winding of triangle t as oriented.
-  auto follows = [&](std::size_t t, std::uint32_t a, std::uint32_t b)
+  // Whether a -> b follows the stored winding of triangle t, and the winding as oriented.
+  auto winds = [&](std::size_t t, std::uint32_t a, std::uint32_t b)
   {
     const auto& x = triangles[t];
-    const bool forward =
-      (x[0] == a && x[1] == b) || (x[1] == a && x[2] == b) || (x[2] == a && x[0] == b);
-    return forward != (flipped[t] == 1);
+    return (x[0] == a && x[1] == b) || (x[1] == a && x[2] == b) || (x[2] == a && x[0] == b);
   };
+  auto follows = [&](std::size_t t, std::uint32_t a, std::uint32_t b)
+  { return winds(t, a, b) != (flipped[t] == 1); };
   std::vector<std::size_t> stack;
   for (std::size_t seed = 0; seed < count; ++seed)
   {
@@ -93,8 +94,8 @@ bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
         {
           continue;
         }
-        flipped[other] = 0; // a neighbour runs the shared edge the other way
-        flipped[other] = follows(other, a, b) == follows(t, a, b) ? 1 : 0;
+        // A neighbour runs the shared edge the other way.
+        flipped[other] = winds(other, a, b) == follows(t, a, b) ? 1 : 0;
         stack.push_back(other);
       }
     }
@@ -138,7 +139,7 @@ bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     for (int k = 0; k < 3; ++k)
     {
       const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      if (edgeUse[EdgeKey(a, b)] == 1)
+      if (sharing[EdgeKey(a, b)][1] == none)
       {
         const bool along = follows(t, a, b);
         boundary[a].push_back({ b, t, along });
@@ -608,13 +609,13 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     std::sort(order.begin(), order.end());
     std::unordered_map<std::uint64_t, std::uint8_t> edgeUse;
     edgeUse.reserve(3 * candidates.size());
-    auto key = [](std::uint32_t a, std::uint32_t b)
-    { return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b); };
     std::vector<std::array<std::uint32_t, 3>> kept;
     for (const auto& entry : order)
     {
       const auto& tri = candidates[entry.second];
-      const std::uint64_t e[3] = { key(tri[0], tri[1]), key(tri[1], tri[2]), key(tri[2], tri[0]) };
+      const std::uint64_t e[3] = {
+        EdgeKey(tri[0], tri[1]), EdgeKey(tri[1], tri[2]), EdgeKey(tri[2], tri[0])
+      };
       if (edgeUse[e[0]] < 2 && edgeUse[e[1]] < 2 && edgeUse[e[2]] < 2)
       {
         for (std::uint64_t k : e)

@@ -172,6 +172,9 @@ Fit FitAndProject(const Vec3& x,
         (noiseGap > 0.0 && MayHoldGapWiderThan(sorted, smallest - 1, noiseGap))))
     {
       std::sort(sorted.begin(), sorted.end());
+      // The largest jump by the ratio; failing that, the widest one above
+      // both the noise gap and the smaller ratio.
+      double noiseCut = 0.0, widestGap = noiseGap;
       for (std::size_t k = smallest; k < m; ++k)
       {
         const double below = sorted[k - 1], above = sorted[k];
@@ -180,22 +183,13 @@ Fit FitAndProject(const Vec3& x,
           widest = above / below;
           cut = above;
         }
-      }
-      // No jump by the ratio: the widest one above both the noise gap and
-      // the smaller ratio.
-      if (cut == 0.0 && noiseGap > 0.0)
-      {
-        double widestGap = noiseGap;
-        for (std::size_t k = smallest; k < m; ++k)
+        if (noiseGap > 0.0 && above > NoiseGapRatio * below && above - below > widestGap)
         {
-          const double below = sorted[k - 1], above = sorted[k];
-          if (above > NoiseGapRatio * below && above - below > widestGap)
-          {
-            widestGap = above - below;
-            cut = above;
-          }
+          widestGap = above - below;
+          noiseCut = above;
         }
       }
+      cut = cut > 0.0 ? cut : noiseCut;
     }
     if (cut > 0.0)
     {
