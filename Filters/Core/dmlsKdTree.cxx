@@ -10,7 +10,10 @@ namespace dmls
 {
 namespace
 {
-constexpr std::uint32_t LeafSize = 12;
+// Leaves are scanned contiguously, so a large leaf costs less than the box
+// tests it saves: the 96-point spreads and 5-nearest spacings of a million
+// points run 10-30 % faster than with 12 (README, speed).
+constexpr std::uint32_t LeafSize = 48;
 
 double BoxDistanceSquared(const Vec3& q, const Vec3& lo, const Vec3& hi)
 {
