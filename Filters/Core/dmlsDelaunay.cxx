@@ -103,37 +103,79 @@ void Triangulate(const std::vector<Vec3>& points,
 std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation, int threads)
 {
   // CGAL's spatial sort shuffles with a process-wide random state, so the cell
-  // order of two identical runs can differ; sorting by vertex ids makes every
-  // per-cell output reproducible.
-  std::vector<std::pair<std::array<std::uint32_t, 4>, Delaunay::Cell_handle>> keyed;
-  keyed.reserve(triangulation.number_of_finite_cells());
+  // order of two identical runs can differ; ordering by sorted vertex ids makes
+  // every per-cell output reproducible.
+  std::vector<Delaunay::Cell_handle> finite;
+  finite.reserve(triangulation.number_of_finite_cells());
   for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end(); ++cell)
   {
     cell->info() = -1;
-    if (triangulation.is_infinite(cell))
+    if (!triangulation.is_infinite(cell))
     {
-      continue;
+      finite.push_back(cell);
     }
-    std::array<std::uint32_t, 4> key{ cell->vertex(0)->info(),
-      cell->vertex(1)->info(),
-      cell->vertex(2)->info(),
-      cell->vertex(3)->info() };
-    std::sort(key.begin(), key.end());
-    keyed.emplace_back(key, cell);
   }
-  // Keys are distinct: no two cells share their four vertices.
-  ParallelSort(
-    keyed.begin(),
-    keyed.end(),
-    [](const auto& a, const auto& b) { return a.first < b.first; },
-    threads);
-  std::vector<Delaunay::Cell_handle> cells;
-  cells.reserve(keyed.size());
-  for (std::size_t i = 0; i < keyed.size(); ++i)
+  const std::size_t count = finite.size();
+  std::vector<std::array<std::uint32_t, 4>> keys(count);
+  ParallelFor(count,
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        std::array<std::uint32_t, 4>& key = keys[c];
+        for (int i = 0; i < 4; ++i)
+        {
+          key[i] = finite[c]->vertex(i)->info();
+        }
+        std::sort(key.begin(), key.end());
+      }
+    },
+    {});
+  // Lexicographic order of the keys (distinct: no two cells share their four
+  // vertices): a counting sort by the smallest vertex, then the few cells of
+  // each vertex by the other three. Linear, where a comparison sort of the
+  // seven million cells of a million points took most of a second.
+  std::uint32_t largest = 0;
+  for (const auto& key : keys)
   {
-    keyed[i].second->info() = static_cast<std::int64_t>(i);
-    cells.push_back(keyed[i].second);
+    largest = std::max(largest, key[0]);
   }
+  std::vector<std::size_t> offset(static_cast<std::size_t>(largest) + 2, 0);
+  for (const auto& key : keys)
+  {
+    ++offset[key[0] + 1];
+  }
+  for (std::size_t v = 1; v < offset.size(); ++v)
+  {
+    offset[v] += offset[v - 1];
+  }
+  std::vector<std::uint32_t> order(count);
+  {
+    std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      order[fill[keys[c][0]]++] = static_cast<std::uint32_t>(c);
+    }
+  }
+  std::vector<Delaunay::Cell_handle> cells(count);
+  ParallelFor(offset.size() - 1,
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t v = begin; v < end; ++v)
+      {
+        std::sort(order.begin() + static_cast<std::ptrdiff_t>(offset[v]),
+          order.begin() + static_cast<std::ptrdiff_t>(offset[v + 1]),
+          [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+        for (std::size_t k = offset[v]; k < offset[v + 1]; ++k)
+        {
+          cells[k] = finite[order[k]];
+          cells[k]->info() = static_cast<std::int64_t>(k);
+        }
+      }
+    },
+    {});
   return cells;
 }
 
