@@ -139,8 +139,9 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
       "the Delaunay triangulation is not 3-dimensional: no balls were classified");
     return result;
   }
+  std::vector<std::array<std::uint32_t, 4>> cellVertices;
   const std::vector<cgal::Delaunay::Cell_handle> cells =
-    cgal::NumberFiniteCells(triangulation, parameters.Threads);
+    cgal::NumberFiniteCells(triangulation, parameters.Threads, &cellVertices);
   const std::size_t cellCount = cells.size();
   Report(progress, 0.6);
 
@@ -156,12 +157,19 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
     {
       for (std::size_t c = begin; c < end; ++c)
       {
-        const auto& cell = cells[c];
-        usable[c] = cgal::RobustCircumcenter(cell, centers[c], radii[c]) ? 1 : 0;
-        double lo = lambda[cell->vertex(0)->info()], hi = lo;
+        // From the input arrays, which hold the same coordinates as the cell's
+        // vertices and lie in spatial order: far fewer cache misses.
+        const std::array<std::uint32_t, 4>& ids = cellVertices[c];
+        auto point = [&](int i)
+        { return cgal::Point(points[ids[i]][0], points[ids[i]][1], points[ids[i]][2]); };
+        usable[c] =
+          cgal::RobustCircumcenter(point(0), point(1), point(2), point(3), centers[c], radii[c])
+          ? 1
+          : 0;
+        double lo = lambda[ids[0]], hi = lo;
         for (int i = 1; i < 4; ++i)
         {
-          const double l = lambda[cell->vertex(i)->info()];
+          const double l = lambda[ids[i]];
           lo = std::min(lo, l);
           hi = std::max(hi, l);
         }
@@ -171,6 +179,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
       }
     },
     SubRange(progress, 0.6, 0.75));
+  std::vector<std::array<std::uint32_t, 4>>().swap(cellVertices); // 16 bytes a cell
 
   const double cosFF = std::cos(parameters.ThetaFF * DegreesToRadians);
   const double sinIF = std::sin(parameters.ThetaIF * DegreesToRadians);

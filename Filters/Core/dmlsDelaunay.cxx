@@ -100,7 +100,9 @@ void Triangulate(const std::vector<Vec3>& points,
   }
 }
 
-std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation, int threads)
+std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation,
+  int threads,
+  std::vector<std::array<std::uint32_t, 4>>* sortedVertices)
 {
   // CGAL's spatial sort shuffles with a process-wide random state, so the cell
   // order of two identical runs can differ; ordering by sorted vertex ids makes
@@ -159,6 +161,10 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation, in
     }
   }
   std::vector<Delaunay::Cell_handle> cells(count);
+  if (sortedVertices)
+  {
+    sortedVertices->resize(count);
+  }
   ParallelFor(offset.size() - 1,
     threads,
     [&](std::size_t begin, std::size_t end)
@@ -172,6 +178,10 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation, in
         {
           cells[k] = finite[order[k]];
           cells[k]->info() = static_cast<std::int64_t>(k);
+          if (sortedVertices)
+          {
+            (*sortedVertices)[k] = keys[order[k]];
+          }
         }
       }
     },
@@ -212,10 +222,17 @@ bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double&
   std::sort(sorted.begin(),
     sorted.end(),
     [](const auto& x, const auto& y) { return x->info() < y->info(); });
-  const Point& a = sorted[0]->point();
-  const Point& b = sorted[1]->point();
-  const Point& c = sorted[2]->point();
-  const Point& d = sorted[3]->point();
+  return RobustCircumcenter(
+    sorted[0]->point(), sorted[1]->point(), sorted[2]->point(), sorted[3]->point(), center, radius);
+}
+
+bool RobustCircumcenter(const Point& a,
+  const Point& b,
+  const Point& c,
+  const Point& d,
+  Vec3& center,
+  double& radius)
+{
   const Vec3 u = ToVec(b) - ToVec(a), v = ToVec(c) - ToVec(a), w = ToVec(d) - ToVec(a);
   const double longest = std::sqrt(std::max({ Dot(u, u),
     Dot(v, v),

@@ -52,16 +52,27 @@ void Triangulate(const std::vector<Vec3>& points,
   const ProgressCallback& progress = {});
 
 /**
- * Number the finite cells in a canonical order (by sorted vertex ids), sorting
- * on up to `threads` threads; returns their handles.
+ * Number the finite cells in a canonical order (by sorted vertex ids) on up to
+ * `threads` threads; returns their handles and, when asked, each one's vertex
+ * ids in increasing order (reading them from the cells again costs as much).
  */
-std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation, int threads);
+std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation,
+  int threads,
+  std::vector<std::array<std::uint32_t, 4>>* sortedVertices = nullptr);
 
 /**
  * Circumcentre of a finite cell, recomputed with exact arithmetic when the cell
  * is nearly flat. Returns false when no usable centre exists.
  */
 bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double& radius);
+
+/** The same from the cell's four points, given in increasing vertex-id order. */
+bool RobustCircumcenter(const Point& a,
+  const Point& b,
+  const Point& c,
+  const Point& d,
+  Vec3& center,
+  double& radius);
 
 /** The vertices of the facet of `cell` opposite vertex i, in index order. */
 std::array<Delaunay::Vertex_handle, 3> SortedFacet(const Delaunay::Cell_handle& cell, int i);
