@@ -587,6 +587,19 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
             f->SetKeepNoiseWidths(x);
           } },
+        { "--maximum-move-noise-widths",
+          nullptr,
+          "F",
+          "drop, as an outlier, a kept point that its fit moves farther than F estimated noise "
+          "widths; 0 = off",
+          "MaximumMoveNoiseWidths",
+          [](Filter* f) { return Shown(f->GetMaximumMoveNoiseWidths()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
+            f->SetMaximumMoveNoiseWidths(x);
+          } },
         { "--minimum-spread-size",
           nullptr,
           "N",

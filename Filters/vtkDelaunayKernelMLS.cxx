@@ -71,6 +71,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.MaximumSpreadSize = this->MaximumSpreadSize;
   parameters.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
   parameters.KeepNoiseWidths = this->KeepNoiseWidths;
+  parameters.MaximumMoveNoiseWidths = this->MaximumMoveNoiseWidths;
   parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.DropOutliers = this->DropOutliers;
@@ -208,6 +209,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
+  os << indent << "MaximumMoveNoiseWidths: " << this->MaximumMoveNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";

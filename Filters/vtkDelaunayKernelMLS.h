@@ -166,6 +166,17 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Drop a kept point (to the outliers output) whose projection moves it
+   * farther than this many estimated noise widths (default 4; 0 = off, the
+   * paper). A sample lies within a few noise widths of the surface; an outlier
+   * that the keep margin or a long spread radius let in does not.
+   */
+  vtkSetClampMacro(MaximumMoveNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(MaximumMoveNoiseWidths, double);
+  ///@}
+
+  ///@{
   /** Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off). */
   vtkSetMacro(MinimumSpreadSize, int);
   vtkGetMacro(MinimumSpreadSize, int);
@@ -223,6 +234,7 @@ protected:
   int MaximumSpreadSize = 96;
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
+  double MaximumMoveNoiseWidths = 4.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;

@@ -373,6 +373,17 @@ public:
 
   ///@{
   /**
+   * Drop a kept point (to the outliers output) whose projection moves it
+   * farther than this many estimated noise widths (default 4; 0 = off, the
+   * paper). A sample lies within a few noise widths of the surface; an outlier
+   * that the keep margin or a long spread radius let in does not.
+   */
+  vtkSetClampMacro(MaximumMoveNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(MaximumMoveNoiseWidths, double);
+  ///@}
+
+  ///@{
+  /**
    * Extend a ball spread holding fewer points to this many nearest ones
    * (default 20; 0 = off). At low noise the preliminary surface's edges are
    * short and the spread radius holds too few points to smooth.
@@ -476,6 +487,7 @@ protected:
   int MaximumSpreadSize = 96;
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
+  double MaximumMoveNoiseWidths = 4.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;

@@ -161,6 +161,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Keep, besides the points within the spread radius of a surface vertex, those within this many estimated noise widths of one (default 4; 0 = the spread radius alone, the paper). Where the noise is thick against the spacing, the tails of the noise band reach past the radius; points that close to the surface cannot be told from samples anyway. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumMoveNoiseWidths" command="SetMaximumMoveNoiseWidths" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Drop a kept point, to Outliers, when its fit moves it farther than this many estimated noise widths (default 4; 0 = off, the paper). A sample lies within a few noise widths of the surface it was taken from; an outlier that Keep Noise Widths or a long spread radius let in does not. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Extend a ball spread holding fewer points to this many nearest ones (default 20; 0 = off; otherwise at least 6 and at most Maximum Spread Size). At low noise the preliminary surface has short edges, and a ball of the spread radius holds too few points to smooth.</Documentation>
@@ -199,7 +203,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MinimumSpreadSize"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MaximumMoveNoiseWidths"/><Property name="MinimumSpreadSize"/>
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
@@ -421,6 +425,10 @@ Surface.
       <DoubleVectorProperty name="KeepNoiseWidths" command="SetKeepNoiseWidths" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Keep, besides the points within the spread radius of a surface vertex, those within this many estimated noise widths of one (default 4; 0 = the spread radius alone, the paper). Where the noise is thick against the spacing, the tails of the noise band reach past the radius; points that close to the surface cannot be told from samples anyway. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumMoveNoiseWidths" command="SetMaximumMoveNoiseWidths" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Drop a kept point, to Outliers, when its fit moves it farther than this many estimated noise widths (default 4; 0 = off, the paper). A sample lies within a few noise widths of the surface it was taken from; an outlier that Keep Noise Widths or a long spread radius let in does not. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>

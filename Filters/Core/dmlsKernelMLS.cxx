@@ -830,6 +830,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("SheetGapNoiseWidths must lie in [0, 100]");
   }
+  if (!(this->MaximumMoveNoiseWidths >= 0.0 && this->MaximumMoveNoiseWidths <= 100.0))
+  {
+    throw InvalidParameterError("MaximumMoveNoiseWidths must lie in [0, 100]");
+  }
   if (!(this->KeepNoiseWidths >= 0.0 && this->KeepNoiseWidths <= 100.0))
   {
     throw InvalidParameterError("KeepNoiseWidths must lie in [0, 100]");
@@ -933,6 +937,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   std::size_t cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
   const bool capFollowsNoise = cap > 0 && parameters.SpreadSizeNoiseFactor > 0.0;
   if (capFollowsNoise || parameters.KeepNoiseWidths > 0.0 ||
+    parameters.MaximumMoveNoiseWidths > 0.0 ||
     (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
   {
     const KdTree allTree(points);
@@ -1200,6 +1205,18 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       const double deviation = spreadMovement[i];
       if (result.FitDegree[i] != 0 && spreads[k].size() >= 6 && deviation > 0.0 &&
         displacement[i] > parameters.ResidualThreshold * deviation)
+      {
+        result.Kept[i] = 0;
+      }
+    }
+  }
+  // Outliers near the surface: moved farther by their fit than a sample could be.
+  if (parameters.MaximumMoveNoiseWidths > 0.0 && noise.Noise > 0.0)
+  {
+    const double limit = parameters.MaximumMoveNoiseWidths * noise.Noise;
+    for (std::uint32_t i : keptIndices)
+    {
+      if (SquaredDistance(current[i], points[i]) > limit * limit)
       {
         result.Kept[i] = 0;
       }

@@ -120,6 +120,13 @@ struct MlsParameters
    * factor 1.5 to 2 above the near one's highest points. Needs SheetGapRatio.
    */
   double SheetGapNoiseWidths = 0.75;
+  /**
+   * Drop a kept point whose projection moves it farther than this many
+   * estimated noise widths (0 = off, the paper). A sample lies within a few
+   * noise widths of the surface it was taken from; an outlier that the keep
+   * margin or a long spread radius let in does not. Measured in the README.
+   */
+  double MaximumMoveNoiseWidths = 4.0;
   bool DropOutliers = true;
   int Threads = 0;
 

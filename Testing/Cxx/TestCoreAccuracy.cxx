@@ -214,8 +214,9 @@ int main(int argc, char* argv[])
     spec.UniformOutliers = 0.02;
     const dmlsbench::NoisyCase outliers = truth.Make(spec);
     const Measure o = RunDelaunayMLS(truth, outliers, Parameters(0));
-    // Measured (15K points): ratio 0.51 / 0.46, 31 % / 25 % of uniform outliers survive
-    // (most projected onto the surface), no true point lost.
+    // Measured (15K points): ratio 0.44 / 0.43, 19 % / 19 % of uniform outliers survive
+    // (most projected onto the surface; 26 % / 23 % without the move test), no true
+    // point lost.
     Check(o.Ratio <= 0.58, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.58);
     Check(o.UniformSurviving <= 0.4,
       model + ": 2 % uniform outliers, surviving",
@@ -223,6 +224,25 @@ int main(int argc, char* argv[])
       0.4);
     Check(
       o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
+    // The same without the move test: the outliers it drops lie past 4 noise
+    // widths of the fitted surface, where samples do not.
+    dmls::PipelineParameters unbounded = Parameters(0);
+    unbounded.Mls.MaximumMoveNoiseWidths = 0.0;
+    const Measure u = RunDelaunayMLS(truth, outliers, unbounded);
+    std::printf("%s: uniform outliers surviving %.3f with the move test, %.3f without; true "
+                "points lost %.4f / %.4f; ratio %.3f / %.3f\n",
+      model.c_str(),
+      o.UniformSurviving,
+      u.UniformSurviving,
+      o.TrueLost,
+      u.TrueLost,
+      o.Ratio,
+      u.Ratio);
+    // Measured: 0.73x / 0.80x (triceratops / bunny00).
+    Check(o.UniformSurviving <= 0.88 * u.UniformSurviving,
+      model + ": uniform surviving, move test / without",
+      o.UniformSurviving / std::max(1e-9, u.UniformSurviving),
+      0.88);
 
     // A clustered group pushed 5-10 sigma off one region is a second sheet the
     // defaults keep (ratio 0.78 / 0.72, all of it survives); RemoveFloatingPoints
@@ -273,8 +293,8 @@ int main(int argc, char* argv[])
     // about two spacings): the noise band's tails reach past the spread radius
     // of their surface vertex. The keep margin of a few estimated noise widths
     // holds them; the spread radius alone (the paper) loses them. Measured:
-    // 0.08 % lost with the margin, 1.0 % without; ratio 0.454 / 0.440 (the
-    // kept tails are the input's worst points).
+    // 0.18 % lost with the margin (0.08 % before the move test), 1.1 % without;
+    // ratio 0.454 / 0.440 (the kept tails are the input's worst points).
     const dmlsbench::GroundTruth truth(folder + "/elephant.off");
     dmlsbench::CaseSpec spec = Spec(60000, 0.01, 3);
     const dmlsbench::NoisyCase thick = truth.Make(spec);

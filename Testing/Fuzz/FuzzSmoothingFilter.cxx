@@ -176,6 +176,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetMaximumSpreadSize(parameters.Mls.MaximumSpreadSize);
   filter->SetSpreadSizeNoiseFactor(parameters.Mls.SpreadSizeNoiseFactor);
   filter->SetKeepNoiseWidths(parameters.Mls.KeepNoiseWidths);
+  filter->SetMaximumMoveNoiseWidths(parameters.Mls.MaximumMoveNoiseWidths);
   filter->SetMinimumSpreadSize(parameters.Mls.MinimumSpreadSize);
   filter->SetRemoveFloatingPoints(parameters.Mls.RemoveFloatingPoints);
   filter->SetRadiusClamp(parameters.Mls.RadiusClamp);
