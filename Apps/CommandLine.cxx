@@ -600,6 +600,20 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
             f->SetMaximumMoveNoiseWidths(x);
           } },
+        { "--maximum-residual-noise-widths",
+          nullptr,
+          "F",
+          "drop, as an outlier, a kept point whose last fit leaves an RMS residual above F "
+          "estimated noise widths (needs two passes; 1.1 suits closed scans, not aerial ones); "
+          "0 = off",
+          "MaximumResidualNoiseWidths",
+          [](Filter* f) { return Shown(f->GetMaximumResidualNoiseWidths()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
+            f->SetMaximumResidualNoiseWidths(x);
+          } },
         { "--minimum-spread-size",
           nullptr,
           "N",

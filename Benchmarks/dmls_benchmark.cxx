@@ -109,6 +109,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "sheetgap", [](auto& q, double x) { q.Mls.SheetGapRatio = x; } },
       { "sheetnoise", [](auto& q, double x) { q.Mls.SheetGapNoiseWidths = x; } },
       { "spreadnoise", [](auto& q, double x) { q.Mls.SpreadSizeNoiseFactor = x; } },
+      { "residualnoise", [](auto& q, double x) { q.Mls.MaximumResidualNoiseWidths = x; } },
       { "movenoise", [](auto& q, double x) { q.Mls.MaximumMoveNoiseWidths = x; } },
       { "keepnoise", [](auto& q, double x) { q.Mls.KeepNoiseWidths = x; } },
       { "threads",

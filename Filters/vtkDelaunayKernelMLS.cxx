@@ -72,6 +72,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
   parameters.KeepNoiseWidths = this->KeepNoiseWidths;
   parameters.MaximumMoveNoiseWidths = this->MaximumMoveNoiseWidths;
+  parameters.MaximumResidualNoiseWidths = this->MaximumResidualNoiseWidths;
   parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.DropOutliers = this->DropOutliers;
@@ -210,6 +211,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
   os << indent << "MaximumMoveNoiseWidths: " << this->MaximumMoveNoiseWidths << "\n";
+  os << indent << "MaximumResidualNoiseWidths: " << this->MaximumResidualNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";

@@ -177,6 +177,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Drop a kept point (to the outliers output) whose last fit leaves an RMS
+   * residual above this many estimated noise widths (default 0 = off, the
+   * paper; 1.1 measured best on closed scans). The last pass fits positions
+   * the pass before smoothed: a sheet of samples leaves a fraction of the
+   * noise, a thick, sparse layer of outliers off the surface several times
+   * that, but so do tree canopies in aerial scans. Needs two passes or more.
+   */
+  vtkSetClampMacro(MaximumResidualNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(MaximumResidualNoiseWidths, double);
+  ///@}
+
+  ///@{
   /** Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off). */
   vtkSetMacro(MinimumSpreadSize, int);
   vtkGetMacro(MinimumSpreadSize, int);
@@ -235,6 +248,7 @@ protected:
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
+  double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;

@@ -84,6 +84,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Mls.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
   parameters.Mls.KeepNoiseWidths = this->KeepNoiseWidths;
   parameters.Mls.MaximumMoveNoiseWidths = this->MaximumMoveNoiseWidths;
+  parameters.Mls.MaximumResidualNoiseWidths = this->MaximumResidualNoiseWidths;
   parameters.Mls.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.Mls.RemoveFloatingPoints = this->RemoveFloatingPoints;
   parameters.Mls.DropOutliers = this->DropOutliers;
@@ -214,6 +215,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
   os << indent << "MaximumMoveNoiseWidths: " << this->MaximumMoveNoiseWidths << "\n";
+  os << indent << "MaximumResidualNoiseWidths: " << this->MaximumResidualNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
   os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";

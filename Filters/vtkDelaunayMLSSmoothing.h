@@ -384,6 +384,19 @@ public:
 
   ///@{
   /**
+   * Drop a kept point (to the outliers output) whose last fit leaves an RMS
+   * residual above this many estimated noise widths (default 0 = off, the
+   * paper; 1.1 measured best on closed scans). The last pass fits positions
+   * the pass before smoothed: a sheet of samples leaves a fraction of the
+   * noise, a thick, sparse layer of outliers off the surface several times
+   * that, but so do tree canopies in aerial scans. Needs two passes or more.
+   */
+  vtkSetClampMacro(MaximumResidualNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(MaximumResidualNoiseWidths, double);
+  ///@}
+
+  ///@{
+  /**
    * Extend a ball spread holding fewer points to this many nearest ones
    * (default 20; 0 = off). At low noise the preliminary surface's edges are
    * short and the spread radius holds too few points to smooth.
@@ -488,6 +501,7 @@ protected:
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
+  double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;

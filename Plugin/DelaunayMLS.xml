@@ -165,6 +165,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Drop a kept point, to Outliers, when its fit moves it farther than this many estimated noise widths (default 4; 0 = off, the paper). A sample lies within a few noise widths of the surface it was taken from; an outlier that Keep Noise Widths or a long spread radius let in does not. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumResidualNoiseWidths" command="SetMaximumResidualNoiseWidths" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Drop a kept point, to Outliers, when its last fit leaves an RMS residual above this many estimated noise widths (default 0 = off, the paper; 1.1 measured best on closed scans; needs Number Of Passes of 2 or more). The last pass fits the positions the pass before smoothed: a sheet of samples leaves a fraction of the noise (a median of 0.2 to 0.3 noise widths), a thick, sparse layer of outliers off the surface (a clustered group, a ghost layer) several times that; so do tree canopies in aerial scans, which is why it is off by default. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Extend a ball spread holding fewer points to this many nearest ones (default 20; 0 = off; otherwise at least 6 and at most Maximum Spread Size). At low noise the preliminary surface has short edges, and a ball of the spread radius holds too few points to smooth.</Documentation>
@@ -203,7 +207,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MaximumMoveNoiseWidths"/><Property name="MinimumSpreadSize"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MaximumMoveNoiseWidths"/><Property name="MaximumResidualNoiseWidths"/><Property name="MinimumSpreadSize"/>
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
@@ -429,6 +433,10 @@ Surface.
       <DoubleVectorProperty name="MaximumMoveNoiseWidths" command="SetMaximumMoveNoiseWidths" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Drop a kept point, to Outliers, when its fit moves it farther than this many estimated noise widths (default 4; 0 = off, the paper). A sample lies within a few noise widths of the surface it was taken from; an outlier that Keep Noise Widths or a long spread radius let in does not. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumResidualNoiseWidths" command="SetMaximumResidualNoiseWidths" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Drop a kept point, to Outliers, when its last fit leaves an RMS residual above this many estimated noise widths (default 0 = off, the paper; 1.1 measured best on closed scans; needs Number Of Passes of 2 or more). The last pass fits the positions the pass before smoothed: a sheet of samples leaves a fraction of the noise (a median of 0.2 to 0.3 noise widths), a thick, sparse layer of outliers off the surface (a clustered group, a ghost layer) several times that; so do tree canopies in aerial scans, which is why it is off by default. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>

@@ -830,6 +830,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("SheetGapNoiseWidths must lie in [0, 100]");
   }
+  if (!(this->MaximumResidualNoiseWidths >= 0.0 && this->MaximumResidualNoiseWidths <= 100.0))
+  {
+    throw InvalidParameterError("MaximumResidualNoiseWidths must lie in [0, 100]");
+  }
   if (!(this->MaximumMoveNoiseWidths >= 0.0 && this->MaximumMoveNoiseWidths <= 100.0))
   {
     throw InvalidParameterError("MaximumMoveNoiseWidths must lie in [0, 100]");
@@ -936,8 +940,9 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   NoiseEstimate noise;
   std::size_t cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
   const bool capFollowsNoise = cap > 0 && parameters.SpreadSizeNoiseFactor > 0.0;
+  const bool residualTest = parameters.MaximumResidualNoiseWidths > 0.0 && parameters.Passes >= 2;
   if (capFollowsNoise || parameters.KeepNoiseWidths > 0.0 ||
-    parameters.MaximumMoveNoiseWidths > 0.0 ||
+    parameters.MaximumMoveNoiseWidths > 0.0 || residualTest ||
     (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
   {
     const KdTree allTree(points);
@@ -1120,6 +1125,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   std::vector<Vec3> next = points;
   std::vector<std::array<double, 6>> hessians(
     parameters.RemoveFloatingPoints ? n : 0, std::array<double, 6>{});
+  std::vector<double> lastResidual(residualTest ? n : 0, -1.0);
   const double passShare = 0.6 / parameters.Passes;
   const bool sameSide = parameters.SameSideTolerance > 0.0;
   std::vector<Vec3> previousNormals;
@@ -1178,6 +1184,10 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           next[i] = fit.Position;
           result.Normals[i] = fit.Normal;
           result.FitDegree[i] = fit.Degree;
+          if (residualTest)
+          {
+            lastResidual[i] = fit.Residual;
+          }
           result.SpreadSize[i] = static_cast<std::int32_t>(spreads[k].size());
           if (!hessians.empty())
           {
@@ -1205,6 +1215,19 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       const double deviation = spreadMovement[i];
       if (result.FitDegree[i] != 0 && spreads[k].size() >= 6 && deviation > 0.0 &&
         displacement[i] > parameters.ResidualThreshold * deviation)
+      {
+        result.Kept[i] = 0;
+      }
+    }
+  }
+  // Outliers off the surface: a thick, sparse layer that the first pass could
+  // not smooth into a sheet (clustered outliers, ghost layers).
+  if (residualTest && noise.Noise > 0.0)
+  {
+    const double limit = parameters.MaximumResidualNoiseWidths * noise.Noise;
+    for (std::uint32_t i : keptIndices)
+    {
+      if (lastResidual[i] > limit)
       {
         result.Kept[i] = 0;
       }

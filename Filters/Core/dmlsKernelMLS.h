@@ -127,6 +127,16 @@ struct MlsParameters
    * margin or a long spread radius let in does not. Measured in the README.
    */
   double MaximumMoveNoiseWidths = 4.0;
+  /**
+   * Drop a kept point whose last fit leaves an RMS residual above this many
+   * estimated noise widths (0 = off, the paper). The last pass fits the
+   * positions the pass before smoothed, so a sheet of samples leaves a small
+   * fraction of the noise (a median of 0.2-0.3); a layer of outliers off the
+   * surface, thick and sparse, leaves 3-5 times that. Needs Passes >= 2 and
+   * a quadratic fit. Off by default: tree canopies in aerial scans leave such
+   * residuals too (README); 1.1 is the measured choice for closed scans.
+   */
+  double MaximumResidualNoiseWidths = 0.0;
   bool DropOutliers = true;
   int Threads = 0;
 

@@ -245,17 +245,36 @@ int main(int argc, char* argv[])
       0.88);
 
     // A clustered group pushed 5-10 sigma off one region is a second sheet the
-    // defaults keep (ratio 0.78 / 0.72, all of it survives); RemoveFloatingPoints
-    // drops most of it. Measured (15K): ratio 0.50 / 0.52, clustered surviving
-    // 15 % / 37 %, true points lost 0.57 % / 0.25 % (triceratops / bunny00).
+    // defaults keep (ratio 0.79 / 0.79, 95 % / 99 % surviving); the residual
+    // test at 1.1 drops its thickest parts (0.76 / 0.75, 82 % / 82 %).
+    // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.53 / 0.57,
+    // clustered surviving 21 % / 30 %, true points lost 1.4 % / 0.7 %
+    // (triceratops / bunny00).
     spec.ClusteredOutliers = 0.01;
     const dmlsbench::NoisyCase clustered = truth.Make(spec);
     const Measure kept = RunDelaunayMLS(truth, clustered, Parameters(0));
     const auto [f, floatingSameForThreads] = RunOnOneAndTwoThreads(truth, clustered, true);
-    std::printf("%s: clustered outliers, defaults: ratio %.3f, clustered surviving %.3f\n",
+    dmls::PipelineParameters residualTest = Parameters(0);
+    residualTest.Mls.MaximumResidualNoiseWidths = 1.1;
+    const Measure r = RunDelaunayMLS(truth, clustered, residualTest);
+    std::printf("%s: clustered outliers, defaults: ratio %.3f, clustered surviving %.3f, true "
+                "points lost %.4f; with the residual test at 1.1 %.3f, %.3f, %.4f\n",
       model.c_str(),
       kept.Ratio,
-      kept.ClusteredSurviving);
+      kept.ClusteredSurviving,
+      kept.TrueLost,
+      r.Ratio,
+      r.ClusteredSurviving,
+      r.TrueLost);
+    // Measured: 0.87x / 0.83x (triceratops / bunny00).
+    Check(r.ClusteredSurviving <= 0.93 * kept.ClusteredSurviving,
+      model + ": clustered surviving, residual test / without",
+      r.ClusteredSurviving / std::max(1e-9, kept.ClusteredSurviving),
+      0.93);
+    Check(r.TrueLost <= 0.005,
+      model + ": clustered, residual test, true points lost",
+      r.TrueLost,
+      0.005);
     Check(f.Ratio < 0.9 * kept.Ratio,
       model + ": clustered, RemoveFloatingPoints ratio < 0.9x defaults",
       f.Ratio,

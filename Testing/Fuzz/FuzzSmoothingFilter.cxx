@@ -177,6 +177,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetSpreadSizeNoiseFactor(parameters.Mls.SpreadSizeNoiseFactor);
   filter->SetKeepNoiseWidths(parameters.Mls.KeepNoiseWidths);
   filter->SetMaximumMoveNoiseWidths(parameters.Mls.MaximumMoveNoiseWidths);
+  filter->SetMaximumResidualNoiseWidths(parameters.Mls.MaximumResidualNoiseWidths);
   filter->SetMinimumSpreadSize(parameters.Mls.MinimumSpreadSize);
   filter->SetRemoveFloatingPoints(parameters.Mls.RemoveFloatingPoints);
   filter->SetRadiusClamp(parameters.Mls.RadiusClamp);
