@@ -89,6 +89,30 @@ dmls::PipelineParameters Parameters(int threads,
   return parameters;
 }
 
+/** The defaults (threads from the machine) with one MLS setting changed. */
+dmls::PipelineParameters WithMls(double dmls::MlsParameters::*setting, double value)
+{
+  dmls::PipelineParameters parameters = Parameters(0);
+  parameters.Mls.*setting = value;
+  return parameters;
+}
+
+/** One line comparing a run with an option against one without it. */
+void PrintComparison(const std::string& what, const Measure& with, const Measure& without)
+{
+  std::printf("%s, with / without: uniform surviving %.3f / %.3f, clustered surviving %.3f / "
+              "%.3f, true points lost %.4f / %.4f, ratio %.3f / %.3f\n",
+    what.c_str(),
+    with.UniformSurviving,
+    without.UniformSurviving,
+    with.ClusteredSurviving,
+    without.ClusteredSurviving,
+    with.TrueLost,
+    without.TrueLost,
+    with.Ratio,
+    without.Ratio);
+}
+
 Measure RunDelaunayMLS(const dmlsbench::GroundTruth& truth,
   const dmlsbench::NoisyCase& c,
   const dmls::PipelineParameters& parameters,
@@ -226,18 +250,9 @@ int main(int argc, char* argv[])
       o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
     // The same without the move test: the outliers it drops lie past 4 noise
     // widths of the fitted surface, where samples do not.
-    dmls::PipelineParameters unbounded = Parameters(0);
-    unbounded.Mls.MaximumMoveNoiseWidths = 0.0;
-    const Measure u = RunDelaunayMLS(truth, outliers, unbounded);
-    std::printf("%s: uniform outliers surviving %.3f with the move test, %.3f without; true "
-                "points lost %.4f / %.4f; ratio %.3f / %.3f\n",
-      model.c_str(),
-      o.UniformSurviving,
-      u.UniformSurviving,
-      o.TrueLost,
-      u.TrueLost,
-      o.Ratio,
-      u.Ratio);
+    const Measure u =
+      RunDelaunayMLS(truth, outliers, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
+    PrintComparison(model + ": uniform outliers, move test", o, u);
     // Measured: 0.73x / 0.80x (triceratops / bunny00).
     Check(o.UniformSurviving <= 0.88 * u.UniformSurviving,
       model + ": uniform surviving, move test / without",
@@ -254,18 +269,9 @@ int main(int argc, char* argv[])
     const dmlsbench::NoisyCase clustered = truth.Make(spec);
     const Measure kept = RunDelaunayMLS(truth, clustered, Parameters(0));
     const auto [f, floatingSameForThreads] = RunOnOneAndTwoThreads(truth, clustered, true);
-    dmls::PipelineParameters residualTest = Parameters(0);
-    residualTest.Mls.MaximumResidualNoiseWidths = 1.1;
-    const Measure r = RunDelaunayMLS(truth, clustered, residualTest);
-    std::printf("%s: clustered outliers, defaults: ratio %.3f, clustered surviving %.3f, true "
-                "points lost %.4f; with the residual test at 1.1 %.3f, %.3f, %.4f\n",
-      model.c_str(),
-      kept.Ratio,
-      kept.ClusteredSurviving,
-      kept.TrueLost,
-      r.Ratio,
-      r.ClusteredSurviving,
-      r.TrueLost);
+    const Measure r = RunDelaunayMLS(
+      truth, clustered, WithMls(&dmls::MlsParameters::MaximumResidualNoiseWidths, 1.1));
+    PrintComparison(model + ": clustered outliers, residual test at 1.1", r, kept);
     // Measured: 0.87x / 0.83x (triceratops / bunny00).
     Check(r.ClusteredSurviving <= 0.93 * kept.ClusteredSurviving,
       model + ": clustered surviving, residual test / without",
@@ -352,10 +358,11 @@ int main(int argc, char* argv[])
     const double noisy = ThinP99(truth, quiet.Points, thin);
     auto smoothedThinP99 = [&](double sheetGapNoiseWidths)
     {
-      dmls::PipelineParameters parameters = Parameters(0);
-      parameters.Mls.SheetGapNoiseWidths = sheetGapNoiseWidths;
       std::vector<dmls::Vec3> output;
-      RunDelaunayMLS(truth, quiet, parameters, &output);
+      RunDelaunayMLS(truth,
+        quiet,
+        WithMls(&dmls::MlsParameters::SheetGapNoiseWidths, sheetGapNoiseWidths),
+        &output);
       return ThinP99(truth, output, thin);
     };
     const double defaults = smoothedThinP99(dmls::MlsParameters().SheetGapNoiseWidths);
