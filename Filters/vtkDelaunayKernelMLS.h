@@ -11,8 +11,9 @@
  *
  * The spread radius of a surface vertex is its distance to its farthest
  * neighbour on the surface; a point not on the surface takes the radius of its
- * nearest surface vertex. Points within no surface vertex's radius are
- * outliers (KeepRule).
+ * nearest surface vertex. Points within no surface vertex's radius (nor
+ * KeepNoiseWidths noise widths) are outliers (KeepRule), and so are points
+ * their fit moves farther than MaximumMoveNoiseWidths noise widths.
  * Each kept point is projected onto a plane + polynomial fitted, with the
  * Box (0/1) or Gaussian kernel, to its spread: its 1-ring (ONE_RING) or the
  * kept points within its spread radius (BALL, default). NumberOfPasses Jacobi

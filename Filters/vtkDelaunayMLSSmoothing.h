@@ -19,8 +19,10 @@
  *    balls; the points on outer big balls are then used, with a warning.
  * 3. Every surface vertex gets a spread radius (distance to its farthest
  *    neighbour on the preliminary surface). Points within no surface vertex's
- *    spread radius are outliers. Each kept point is projected onto a
- *    plane + quadratic fitted to its spread with a 0/1 (Delaunay) kernel.
+ *    spread radius (nor KeepNoiseWidths noise widths) are outliers. Each kept
+ *    point is projected onto a plane + quadratic fitted to its spread with a
+ *    0/1 (Delaunay) kernel; a point its fit moves farther than
+ *    MaximumMoveNoiseWidths noise widths is an outlier too.
  *
  * The triangulation of the points is built once.
  *

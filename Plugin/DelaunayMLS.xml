@@ -13,7 +13,7 @@ outside through deep intersections are inner. A preliminary surface is reconstru
 Cocone from the points on inner big balls, so outliers never reach it. Its edges give every
 point a spread radius adapted to the local sampling; points farther than that from the
 surface are outliers, the others are projected onto a plane + quadratic fitted to their
-spread. Outputs: Smoothed Points (coloured by SpreadRadius, with outward Normals), Smoothed
+spread (a point its fit moves farther than 4 noise widths is an outlier too). Outputs: Smoothed Points (coloured by SpreadRadius, with outward Normals), Smoothed
 Surface, Outliers, Preliminary Surface, Balls (optional) and Final Surface (optional). The
 defaults need no tuning; advanced properties expose the paper's literal reading.
       </Documentation>
