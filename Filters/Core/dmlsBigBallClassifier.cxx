@@ -160,10 +160,12 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
         // From the input arrays, which hold the same coordinates as the cell's
         // vertices and lie in spatial order: far fewer cache misses.
         const std::array<std::uint32_t, 4>& ids = cellVertices[c];
-        auto point = [&](int i)
-        { return cgal::Point(points[ids[i]][0], points[ids[i]][1], points[ids[i]][2]); };
-        usable[c] =
-          cgal::RobustCircumcenter(point(0), point(1), point(2), point(3), centers[c], radii[c])
+        usable[c] = cgal::RobustCircumcenter(cgal::ToPoint(points[ids[0]]),
+                      cgal::ToPoint(points[ids[1]]),
+                      cgal::ToPoint(points[ids[2]]),
+                      cgal::ToPoint(points[ids[3]]),
+                      centers[c],
+                      radii[c])
           ? 1
           : 0;
         double lo = lambda[ids[0]], hi = lo;

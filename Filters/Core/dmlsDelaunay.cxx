@@ -30,7 +30,7 @@ void Triangulate(const std::vector<Vec3>& points,
   cgalPoints.reserve(points.size());
   for (const Vec3& p : points)
   {
-    cgalPoints.emplace_back(p[0], p[1], p[2]);
+    cgalPoints.push_back(ToPoint(p));
   }
   // Insert along a spatial sort, one point at a time with the previous cell as
   // hint (what the range insert does), so that progress and abort can be

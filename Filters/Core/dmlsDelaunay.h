@@ -84,6 +84,11 @@ inline Vec3 ToVec(const Point& p)
 {
   return { p.x(), p.y(), p.z() };
 }
+
+inline Point ToPoint(const Vec3& v)
+{
+  return { v[0], v[1], v[2] };
+}
 } // namespace cgal
 } // namespace dmls
 

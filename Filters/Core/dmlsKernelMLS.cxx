@@ -1205,44 +1205,26 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     MeasureMovement(
       points, current, keptIndices, spreads, parameters.Threads, displacement, spreadMovement);
   }
-  // Optional residual test: a point far off its own fit, relative to how far
-  // its spread moved, does not belong to the surface.
-  if (parameters.ResidualThreshold > 0.0)
+  // Outlier tests against the fits, each off at 0.
+  const bool noiseKnown = noise.Noise > 0.0;
+  const double residualLimit = parameters.MaximumResidualNoiseWidths * noise.Noise;
+  const double moveLimit = parameters.MaximumMoveNoiseWidths * noise.Noise;
+  for (std::size_t k = 0; k < keptIndices.size(); ++k)
   {
-    for (std::size_t k = 0; k < keptIndices.size(); ++k)
+    const std::uint32_t i = keptIndices[k];
+    // Far off its own fit, relative to how far its spread moved (optional).
+    const bool offItsFit = parameters.ResidualThreshold > 0.0 && result.FitDegree[i] != 0 &&
+      spreads[k].size() >= 6 && spreadMovement[i] > 0.0 &&
+      displacement[i] > parameters.ResidualThreshold * spreadMovement[i];
+    // In a thick, sparse layer off the surface that the first pass could not
+    // smooth into a sheet (clustered outliers, ghost layers).
+    const bool inThickLayer = residualTest && noiseKnown && lastResidual[i] > residualLimit;
+    // Near the surface, but moved farther by its fit than a sample could be.
+    const bool movedTooFar = parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown &&
+      SquaredDistance(current[i], points[i]) > moveLimit * moveLimit;
+    if (offItsFit || inThickLayer || movedTooFar)
     {
-      const std::uint32_t i = keptIndices[k];
-      const double deviation = spreadMovement[i];
-      if (result.FitDegree[i] != 0 && spreads[k].size() >= 6 && deviation > 0.0 &&
-        displacement[i] > parameters.ResidualThreshold * deviation)
-      {
-        result.Kept[i] = 0;
-      }
-    }
-  }
-  // Outliers off the surface: a thick, sparse layer that the first pass could
-  // not smooth into a sheet (clustered outliers, ghost layers).
-  if (residualTest && noise.Noise > 0.0)
-  {
-    const double limit = parameters.MaximumResidualNoiseWidths * noise.Noise;
-    for (std::uint32_t i : keptIndices)
-    {
-      if (lastResidual[i] > limit)
-      {
-        result.Kept[i] = 0;
-      }
-    }
-  }
-  // Outliers near the surface: moved farther by their fit than a sample could be.
-  if (parameters.MaximumMoveNoiseWidths > 0.0 && noise.Noise > 0.0)
-  {
-    const double limit = parameters.MaximumMoveNoiseWidths * noise.Noise;
-    for (std::uint32_t i : keptIndices)
-    {
-      if (SquaredDistance(current[i], points[i]) > limit * limit)
-      {
-        result.Kept[i] = 0;
-      }
+      result.Kept[i] = 0;
     }
   }
   if (progress && !progress(0.93))
