@@ -367,6 +367,19 @@ const std::vector<Group>& Groups()
             Require(x == 0.0 || x >= 1.0, o, v, "0 or >= 1");
             f->SetSparseSampleFactor(x);
           } },
+        { "--sparse-layer-factor",
+          nullptr,
+          "F",
+          "leave out of the surface sample points of a layer F times sparser than the sheet within "
+          "6 spacings / 10 noise widths of them (clustered outliers), 0 = off; 0 or >= 1",
+          "SparseLayerFactor",
+          [](Filter* f) { return Shown(f->GetSparseLayerFactor()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x == 0.0 || x >= 1.0, o, v, "0 or >= 1");
+            f->SetSparseLayerFactor(x);
+          } },
         { "--edge-spacing-factor",
           nullptr,
           "F",

@@ -88,6 +88,8 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "component", [](auto& q, double x) { q.Cocone.MinimumComponentFraction = x; } },
       { "componentedge", [](auto& q, double x) { q.Cocone.SparseComponentEdgeFactor = x; } },
       { "sparsesample", [](auto& q, double x) { q.Cocone.SparseSampleFactor = x; } },
+      { "layer", [](auto& q, double x) { q.Cocone.SparseLayerFactor = x; } },
+      { "layerreach", [](auto& q, double x) { q.Cocone.SparseLayerReachNoiseWidths = x; } },
       { "sparseneighbors",
         [](auto& q, double x) { q.Cocone.SparseSampleNeighbors = static_cast<int>(x); } },
       { "maxedge", [](auto& q, double x) { q.Cocone.MaximumEdgeFactor = x; } },
@@ -212,7 +214,8 @@ Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
        << " noise_spacing=" << r.Smoothed.NoiseToSpacing << " cap=" << r.Smoothed.SpreadCap << " ";
   note << "source=" << static_cast<int>(r.Source) << " inner=" << r.Balls.InnerCount
        << " outer=" << r.Balls.OuterCount << " small=" << r.Balls.SmallCount
-       << " sample=" << r.Sample.size() << " tris=" << r.Surface.Triangles.size()
+       << " sample=" << r.Sample.size() << " sparse=" << r.Surface.SparseCount
+       << " layer=" << r.Surface.SparseLayerCount << " tris=" << r.Surface.Triangles.size()
        << " t=" << r.Times.ClassificationSeconds << "/" << r.Times.SurfaceSeconds << "/"
        << r.Times.SmoothingSeconds << " mb=" << std::lround(stagePeak[0]) << "/"
        << std::lround(stagePeak[1]) << "/" << std::lround(stagePeak[2])

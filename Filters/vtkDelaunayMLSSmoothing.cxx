@@ -61,6 +61,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Cocone.CoconeAngle = this->CoconeAngle;
   parameters.Cocone.MaximumEdgeFactor = this->MaximumEdgeFactor;
   parameters.Cocone.SparseSampleFactor = this->SparseSampleFactor;
+  parameters.Cocone.SparseLayerFactor = this->SparseLayerFactor;
   parameters.Cocone.EdgeSpacingFactor = this->EdgeSpacingFactor;
   parameters.Cocone.MinimumComponentFraction = this->MinimumComponentFraction;
   parameters.Cocone.Manifold = this->ManifoldSurface;
@@ -152,6 +153,10 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
     {
       dmls::CoconeParameters finalParameters = parameters.Cocone;
       finalParameters.Manifold = true;
+      // The smoothed points are a thin sheet without the outliers: a sparse
+      // layer there is a sparsely sampled part of the surface, never a group
+      // off it.
+      finalParameters.SparseLayerFactor = 0.0;
       dmls::TriangleSurface surface = dmls::ReconstructCoconeSurface(result.Smoothed.Positions,
         kept,
         finalParameters,
@@ -184,6 +189,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutlierSpacingFactor: " << this->OutlierSpacingFactor << "\n";
   os << indent << "Labeling: " << (this->Labeling == 0 ? "Walk" : "Confidence") << "\n";
   os << indent << "SparseSampleFactor: " << this->SparseSampleFactor << "\n";
+  os << indent << "SparseLayerFactor: " << this->SparseLayerFactor << "\n";
   os << indent << "EdgeSpacingFactor: " << this->EdgeSpacingFactor << "\n";
   os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
   os << indent << "ManifoldSurface: " << (this->ManifoldSurface ? "On" : "Off") << "\n";

@@ -190,6 +190,25 @@ public:
 
   ///@{
   /**
+   * Leave out of the preliminary surface's sample the points of a sparse
+   * layer: those whose spacing (the median over their 8 nearest sample
+   * points) exceeds SparseLayerFactor times the 10th percentile of those
+   * spacings within reach (the smaller of 6 spacings and 10 estimated noise
+   * widths) but not within 4 noise widths, where the tails of a noisy band
+   * lie (default 1.5, 0 = off, else >= 1). A group of outliers hovering a few
+   * noise widths over the surface is such a layer; its own Delaunay balls are
+   * small, so the walk cannot label it outer. Trees over the ground of an
+   * aerial scan mostly stand farther off than the reach; a scan with sparse
+   * vegetation close to denser ground may want 0. When more than 30 % of the
+   * sample would go, the cloud has no denser sheet and the test is skipped
+   * with a warning.
+   */
+  vtkSetClampMacro(SparseLayerFactor, double, 0.0, 100.0);
+  vtkGetMacro(SparseLayerFactor, double);
+  ///@}
+
+  ///@{
+  /**
    * Preliminary-surface pruning: sample points whose mean neighbour distance
    * exceeds SparseSampleFactor times the spacing around them (the 10th
    * percentile over their 32 nearest sample points, so a sparse region next
@@ -479,6 +498,7 @@ protected:
   int Labeling = 0;
   int SampleSide = INNER_BALLS;
   double SparseSampleFactor = 3.0;
+  double SparseLayerFactor = 1.5;
   double EdgeSpacingFactor = 3.0;
   double MinimumComponentFraction = 0.05;
   double SpreadScale = 1.0;

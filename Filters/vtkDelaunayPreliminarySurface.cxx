@@ -48,6 +48,7 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
   parameters.CoconeAngle = this->CoconeAngle;
   parameters.MaximumEdgeFactor = this->MaximumEdgeFactor;
   parameters.SparseSampleFactor = this->SparseSampleFactor;
+  parameters.SparseLayerFactor = this->SparseLayerFactor;
   parameters.EdgeSpacingFactor = this->EdgeSpacingFactor;
   parameters.MinimumComponentFraction = this->MinimumComponentFraction;
   parameters.Manifold = this->ManifoldSurface;
@@ -140,6 +141,7 @@ void vtkDelaunayPreliminarySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CoconeAngle: " << this->CoconeAngle << "\n";
   os << indent << "MaximumEdgeFactor: " << this->MaximumEdgeFactor << "\n";
   os << indent << "SparseSampleFactor: " << this->SparseSampleFactor << "\n";
+  os << indent << "SparseLayerFactor: " << this->SparseLayerFactor << "\n";
   os << indent << "EdgeSpacingFactor: " << this->EdgeSpacingFactor << "\n";
   os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
   os << indent << "ManifoldSurface: " << (this->ManifoldSurface ? "On" : "Off") << "\n";

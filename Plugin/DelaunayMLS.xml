@@ -77,6 +77,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Leave out of the preliminary surface the sample points whose mean neighbour distance within the sample exceeds this multiple of the spacing around it (the 10th percentile over its 32 nearest sample points; default 3; 0 = off). Removes stray points that reached the sample; a sparsely sampled region next to a denser one keeps its points.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SparseLayerFactor" command="SetSparseLayerFactor" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Leave out of the preliminary surface the sample points of a sparse layer: those whose spacing (the median over their 8 nearest sample points) exceeds this multiple of the 10th percentile of those spacings within reach (the smaller of 6 spacings and 10 estimated noise widths) but not within 4 noise widths, where the tails of a noisy band lie (default 1.5; 0 = off, else at least 1). A group of outliers hovering a few noise widths over the surface is such a layer, and its own Delaunay balls are too small for the walk to label it outer. Trees over the ground of an aerial scan mostly stand farther off than the reach; sparse vegetation close to denser ground may want 0. Skipped with a warning when more than 30 % of the sample would go (no denser sheet to compare with).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="EdgeSpacingFactor" command="SetEdgeSpacingFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Drop preliminary-surface triangles with an edge longer than this multiple of the smaller mean neighbour distance of its two ends (default 3; 0 = off).</Documentation>
@@ -201,7 +205,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </PropertyGroup>
       <PropertyGroup label="Preliminary Surface">
         <Property name="SampleSide"/><Property name="CoconeAngle"/><Property name="MaximumEdgeFactor"/>
-        <Property name="SparseSampleFactor"/><Property name="EdgeSpacingFactor"/><Property name="MinimumComponentFraction"/><Property name="ManifoldSurface"/><Property name="MaximumHoleEdges"/>
+        <Property name="SparseSampleFactor"/><Property name="SparseLayerFactor"/><Property name="EdgeSpacingFactor"/><Property name="MinimumComponentFraction"/><Property name="ManifoldSurface"/><Property name="MaximumHoleEdges"/>
       </PropertyGroup>
       <PropertyGroup label="Delaunay-Kernel MLS">
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
@@ -315,6 +319,10 @@ All Points to reconstruct a surface from already smoothed points (the paper's Fi
       <DoubleVectorProperty name="SparseSampleFactor" command="SetSparseSampleFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Leave out of the preliminary surface the sample points whose mean neighbour distance within the sample exceeds this multiple of the spacing around it (the 10th percentile over its 32 nearest sample points; default 3; 0 = off). Removes stray points that reached the sample; a sparsely sampled region next to a denser one keeps its points.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SparseLayerFactor" command="SetSparseLayerFactor" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Leave out of the preliminary surface the sample points of a sparse layer: those whose spacing (the median over their 8 nearest sample points) exceeds this multiple of the 10th percentile of those spacings within reach (the smaller of 6 spacings and 10 estimated noise widths) but not within 4 noise widths, where the tails of a noisy band lie (default 1.5; 0 = off, else at least 1). A group of outliers hovering a few noise widths over the surface is such a layer, and its own Delaunay balls are too small for the walk to label it outer. Trees over the ground of an aerial scan mostly stand farther off than the reach; sparse vegetation close to denser ground may want 0. Skipped with a warning when more than 30 % of the sample would go (no denser sheet to compare with).</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EdgeSpacingFactor" command="SetEdgeSpacingFactor" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>

@@ -5,11 +5,14 @@
 #include "dmlsBigBallClassifier.h"
 #include "dmlsDelaunay.h"
 #include "dmlsKdTree.h"
+#include "dmlsKernelMLS.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <string>
 #include <unordered_map>
 
 namespace dmls
@@ -17,6 +20,12 @@ namespace dmls
 namespace
 {
 constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
+/** A sparse layer must be sparse against the points within this many noise
+ * widths of it too: the tails of a noisy band are not (measured in the README). */
+constexpr double SparseLayerNearNoiseWidths = 4.0;
+/** A layer is a small part of a sample (measured: 7-16 % on the benchmark's
+ * clouds and scans); more means there is no sheet to be sparser than. */
+constexpr double MaximumSparseLayerShare = 0.3;
 
 Vec3 Normalized(const Vec3& v)
 {
@@ -278,6 +287,86 @@ bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
   }
   return anyClosed;
 }
+
+/**
+ * Per sample point, 1 when it belongs to a sparse layer
+ * (CoconeParameters::SparseLayerFactor). `spacing` is each sample point's
+ * mean distance to its 5 nearest within the sample.
+ */
+std::vector<std::uint8_t> FindSparseLayer(const std::vector<Vec3>& samplePoints,
+  const KdTree& tree,
+  const std::vector<double>& spacing,
+  double factor,
+  double noiseReach,
+  double nearReach,
+  int threads,
+  const ProgressCallback& progress)
+{
+  constexpr std::size_t smoothing = 8, minimumReference = 8;
+  constexpr double reachSpacings = 6.0;
+  const std::size_t m = samplePoints.size();
+  // A 5-NN spacing is noisy point by point; its median over the 8 nearest is not.
+  std::vector<double> smooth(m, 0.0);
+  ParallelFor(
+    m,
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::pair<double, KdTree::Index>> nearest;
+      std::vector<double> values;
+      double reach = 0.0;
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        tree.KNearestNear(samplePoints[i], smoothing, nearest, -1, reach);
+        values.clear();
+        for (const auto& hit : nearest)
+        {
+          values.push_back(spacing[hit.second]);
+        }
+        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+        smooth[i] = values[values.size() / 2];
+      }
+    },
+    SubRange(progress, 0.0, 0.3));
+  std::vector<std::uint8_t> layer(m, 0);
+  ParallelFor(
+    m,
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<KdTree::Index> hits;
+      std::vector<double> values;
+      // Whether smooth[i] exceeds `factor` times the 10th percentile within `radius`.
+      auto sparseWithin = [&](std::size_t i, double radius)
+      {
+        tree.WithinRadiusUnordered(samplePoints[i], radius, hits);
+        if (hits.size() < minimumReference)
+        {
+          return false;
+        }
+        values.clear();
+        for (KdTree::Index h : hits)
+        {
+          values.push_back(smooth[h]);
+        }
+        const std::size_t at = values.size() / 10;
+        std::nth_element(values.begin(), values.begin() + at, values.end());
+        return smooth[i] > factor * values[at];
+      };
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        // Sparse against the sheet within reach, but not against its own
+        // neighbourhood: the tails of a thick noisy band are sparse too, yet
+        // lie within a few noise widths of its denser middle.
+        layer[i] = sparseWithin(i, std::min(reachSpacings * smooth[i], noiseReach)) &&
+            !sparseWithin(i, std::min(reachSpacings * smooth[i], nearReach))
+          ? 1
+          : 0;
+      }
+    },
+    SubRange(progress, 0.3, 1.0));
+  return layer;
+}
 } // namespace
 
 void CoconeParameters::Validate() const
@@ -298,6 +387,20 @@ void CoconeParameters::Validate() const
     (this->SparseSampleFactor > 0.0 && this->SparseSampleFactor < 1.0))
   {
     throw InvalidParameterError("SparseSampleFactor must be 0 (off) or a finite number >= 1");
+  }
+  if (!(this->SparseLayerFactor >= 0.0) || !std::isfinite(this->SparseLayerFactor) ||
+    (this->SparseLayerFactor > 0.0 && this->SparseLayerFactor < 1.0))
+  {
+    throw InvalidParameterError("SparseLayerFactor must be 0 (off) or a finite number >= 1");
+  }
+  if (!(this->SparseLayerReachNoiseWidths > 0.0) ||
+    !std::isfinite(this->SparseLayerReachNoiseWidths))
+  {
+    throw InvalidParameterError("SparseLayerReachNoiseWidths must be a finite number > 0");
+  }
+  if (!(this->NoiseWidth >= 0.0) || !std::isfinite(this->NoiseWidth))
+  {
+    throw InvalidParameterError("NoiseWidth must be 0 (unknown) or a finite positive number");
   }
   if (this->MaximumHoleEdges < 0)
   {
@@ -332,20 +435,22 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   }
   std::vector<std::uint32_t> denseSample;
   const std::vector<std::uint32_t>* used = &sample;
-  if (parameters.SparseSampleFactor > 0.0 && samplePoints.size() > 5)
+  const bool layerTest = parameters.SparseLayerFactor > 0.0;
+  if ((parameters.SparseSampleFactor > 0.0 || layerTest) && samplePoints.size() > 5)
   {
     const KdTree tree(samplePoints);
     const std::vector<double> spacing = MeanNeighborDistances(
       tree, samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.03));
-    std::vector<double> limit(spacing.size());
-    if (parameters.SparseSampleNeighbors <= 0)
+    // Infinite: no point is sparse when only the layer test runs.
+    std::vector<double> limit(spacing.size(), std::numeric_limits<double>::infinity());
+    if (parameters.SparseSampleFactor > 0.0 && parameters.SparseSampleNeighbors <= 0)
     {
       std::vector<double> sorted = spacing;
       std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
       std::fill(
         limit.begin(), limit.end(), parameters.SparseSampleFactor * sorted[sorted.size() / 2]);
     }
-    else
+    else if (parameters.SparseSampleFactor > 0.0)
     {
       const std::size_t k = std::min<std::size_t>(
         static_cast<std::size_t>(parameters.SparseSampleNeighbors), samplePoints.size() - 1);
@@ -372,10 +477,47 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
         },
         SubRange(progress, 0.03, 0.05));
     }
+    std::vector<std::uint8_t> layer;
+    if (layerTest)
+    {
+      const double noise = parameters.NoiseWidth > 0.0
+        ? parameters.NoiseWidth
+        : EstimateNoiseWidth(points, parameters.Threads);
+      if (noise > 0.0)
+      {
+        layer = FindSparseLayer(samplePoints,
+          tree,
+          spacing,
+          parameters.SparseLayerFactor,
+          parameters.SparseLayerReachNoiseWidths * noise,
+          SparseLayerNearNoiseWidths * noise,
+          parameters.Threads,
+          SubRange(progress, 0.05, 0.08));
+        const auto layered = static_cast<std::size_t>(std::count(layer.begin(), layer.end(), 1));
+        if (static_cast<double>(layered) >
+          MaximumSparseLayerShare * static_cast<double>(layer.size()))
+        {
+          surface.Warnings.push_back("the sparse-layer test found " +
+            std::to_string(std::lround(
+              100.0 * static_cast<double>(layered) / static_cast<double>(layer.size()))) +
+            " % of the surface sample sparser than the points around it: the cloud has no denser "
+            "sheet to compare with (noise as thick as the shape?), so the test was skipped");
+          layer.clear();
+        }
+      }
+    }
     std::vector<Vec3> densePoints;
     for (std::size_t i = 0; i < sample.size(); ++i)
     {
-      if (spacing[i] <= limit[i])
+      if (spacing[i] > limit[i])
+      {
+        ++surface.SparseCount;
+      }
+      else if (!layer.empty() && layer[i])
+      {
+        ++surface.SparseLayerCount;
+      }
+      else
       {
         denseSample.push_back(sample[i]);
         densePoints.push_back(samplePoints[i]);
@@ -390,7 +532,7 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     return surface;
   }
   cgal::Delaunay triangulation;
-  cgal::Triangulate(samplePoints, triangulation, parameters.Threads, SubRange(progress, 0.05, 0.4));
+  cgal::Triangulate(samplePoints, triangulation, parameters.Threads, SubRange(progress, 0.08, 0.4));
   if (triangulation.dimension() < 3)
   {
     surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");

@@ -61,6 +61,27 @@ struct CoconeParameters
    */
   int SparseSampleNeighbors = 32;
   /**
+   * Leave out, too, sample points of a sparse layer (0 = off): those whose
+   * spacing (the median over their 8 nearest sample points) exceeds this
+   * multiple of the 10th percentile of such spacings within reach, but not
+   * within 4 noise widths (where the tails of a noisy band, sparse too, see
+   * its middle). A group of outliers hovering a few noise widths over the
+   * surface is such a layer, 1.5-2 times sparser than the sheet below it; its
+   * own balls are small, so the walk cannot label it outer. The reach is the
+   * smaller of 6 spacings and SparseLayerReachNoiseWidths estimated noise
+   * widths: far enough to see the sheet under such a group, mostly too short
+   * for trees over the ground of an aerial scan. Skipped, with a warning, when
+   * it would take more than 30 % of the sample: then there is no denser sheet.
+   * Measured in the README.
+   */
+  double SparseLayerFactor = 1.5;
+  double SparseLayerReachNoiseWidths = 10.0;
+  /**
+   * The cloud's noise width in the points' units, when the caller knows it
+   * (0 = estimated from `points` when the layer test needs it).
+   */
+  double NoiseWidth = 0.0;
+  /**
    * Keep at most two triangles per edge, preferring those whose normal agrees
    * best with the pole vectors of their vertices: an edge-manifold surface.
    */
@@ -81,6 +102,8 @@ struct TriangleSurface
 {
   /** Triangles as indices into the point array given to the reconstruction, canonical order. */
   std::vector<std::array<std::uint32_t, 3>> Triangles;
+  /** Sample points left out as sparse (SparseSampleFactor) and as a sparse layer. */
+  std::size_t SparseCount = 0, SparseLayerCount = 0;
   WarningList Warnings;
 };
 

@@ -798,6 +798,13 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points,
 
 } // namespace
 
+double EstimateNoiseWidth(const std::vector<Vec3>& points, int threads)
+{
+  MlsParameters parameters;
+  parameters.Threads = threads;
+  return EstimateNoise(points, KdTree(points), parameters, NoiseSampleCount).Noise;
+}
+
 void MlsParameters::Validate() const
 {
   if (this->PolynomialDegree < 0 || this->PolynomialDegree > 2)

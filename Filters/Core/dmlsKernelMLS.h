@@ -189,6 +189,14 @@ struct MlsResult
 };
 
 /**
+ * The noise width of a cloud, in its units: the median RMS residual of
+ * quadratic fits to the 128 nearest points of an evenly spread sample of 4096
+ * points (0 for 128 points or fewer). The keep margin, the move test and the
+ * spread cap measure against it.
+ */
+double EstimateNoiseWidth(const std::vector<Vec3>& points, int threads = 0);
+
+/**
  * `triangles` index into `points`. `insideDirection` (per point, may be empty)
  * orients the normals outward where it is known.
  */

@@ -278,13 +278,15 @@ delaunaymls_cli_test(cloud.warning-one-line ARGS "${_cli_data}/plane.xyz" -o out
 # buildings, trees): an open surface of several pieces. The trees and the roofs
 # cut by the scene's border are pieces of their own, far smaller than the
 # ground; they are sampled like it and must be kept (measured: 96 removed;
-# dropping every small piece removed 1,822, 8 %).
+# dropping every small piece removed 1,822, 8 %). The sparse-layer test takes
+# 76 more, vegetation and walls 1.5 times sparser than the ground or roof
+# within 10 noise widths of them: 245 removed, 98.9 % kept.
 
 set(_cli_aerial "${DELAUNAYMLS_TEST_DATA}/meshes/b9.ply")
 if (EXISTS "${_cli_aerial}")
   delaunaymls_cli_test(aerial.ply ARGS "${_cli_aerial}" -o out.ply --outliers outliers.ply
     DIR aerial SETUP cli_aerial STDOUT_HAS "points read:          22300")
-  delaunaymls_cli_assert(aerial.keeps-99-percent aerial cli_aerial points-between out.ply 22077
+  delaunaymls_cli_assert(aerial.keeps-98.5-percent aerial cli_aerial points-between out.ply 21966
     22300)
   delaunaymls_cli_assert(aerial.every-point-once aerial cli_aerial covers "${_cli_aerial}" out.ply
     outliers.ply)

@@ -97,6 +97,14 @@ dmls::PipelineParameters WithMls(double dmls::MlsParameters::*setting, double va
   return parameters;
 }
 
+/** The defaults (threads from the machine) with one preliminary-surface setting changed. */
+dmls::PipelineParameters WithCocone(double dmls::CoconeParameters::*setting, double value)
+{
+  dmls::PipelineParameters parameters = Parameters(0);
+  parameters.Cocone.*setting = value;
+  return parameters;
+}
+
 /** One line comparing a run with an option against one without it. */
 void PrintComparison(const std::string& what, const Measure& with, const Measure& without)
 {
@@ -259,23 +267,43 @@ int main(int argc, char* argv[])
       o.UniformSurviving / std::max(1e-9, u.UniformSurviving),
       0.88);
 
-    // A clustered group pushed 5-10 sigma off one region is a second sheet the
-    // defaults keep (ratio 0.79 / 0.79, 95 % / 99 % surviving); the residual
-    // test at 1.1 drops its thickest parts (0.76 / 0.75, 82 % / 82 %).
-    // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.53 / 0.57,
-    // clustered surviving 21 % / 30 %, true points lost 1.4 % / 0.7 %
+    // A clustered group pushed 5-10 sigma off one region is a second sheet:
+    // without the sparse-layer test it reaches the preliminary surface (ratio
+    // 0.79 / 0.79, 95 % / 99 % surviving); the test leaves it out (0.65 / 0.53,
+    // 59 % / 31 %, no true point lost). On its own the residual test at 1.1
+    // drops the group's thickest parts (0.76 / 0.75, 82 % / 82 %).
+    // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.45 / 0.42,
+    // clustered surviving 7 % / 2 %, true points lost 1.4 % / 0.7 %
     // (triceratops / bunny00).
     spec.ClusteredOutliers = 0.01;
     const dmlsbench::NoisyCase clustered = truth.Make(spec);
     const Measure kept = RunDelaunayMLS(truth, clustered, Parameters(0));
     const auto [f, floatingSameForThreads] = RunOnOneAndTwoThreads(truth, clustered, true);
-    const Measure r = RunDelaunayMLS(
-      truth, clustered, WithMls(&dmls::MlsParameters::MaximumResidualNoiseWidths, 1.1));
-    PrintComparison(model + ": clustered outliers, residual test at 1.1", r, kept);
+    const Measure noLayer =
+      RunDelaunayMLS(truth, clustered, WithCocone(&dmls::CoconeParameters::SparseLayerFactor, 0.0));
+    PrintComparison(model + ": clustered outliers, sparse-layer test", kept, noLayer);
+    Check(kept.ClusteredSurviving <= 0.7 * noLayer.ClusteredSurviving,
+      model + ": clustered surviving, sparse-layer test / without",
+      kept.ClusteredSurviving / std::max(1e-9, noLayer.ClusteredSurviving),
+      0.7);
+    Check(kept.Ratio <= 0.9 * noLayer.Ratio,
+      model + ": clustered, RMS ratio, sparse-layer test / without",
+      kept.Ratio / noLayer.Ratio,
+      0.9);
+    Check(kept.TrueLost <= 0.005,
+      model + ": clustered, sparse-layer test, true points lost",
+      kept.TrueLost,
+      0.005);
+    dmls::PipelineParameters residualAlone =
+      WithMls(&dmls::MlsParameters::MaximumResidualNoiseWidths, 1.1);
+    residualAlone.Cocone.SparseLayerFactor = 0.0;
+    const Measure r = RunDelaunayMLS(truth, clustered, residualAlone);
+    PrintComparison(
+      model + ": clustered outliers, residual test at 1.1 (no sparse-layer test)", r, noLayer);
     // Measured: 0.87x / 0.83x (triceratops / bunny00).
-    Check(r.ClusteredSurviving <= 0.93 * kept.ClusteredSurviving,
+    Check(r.ClusteredSurviving <= 0.93 * noLayer.ClusteredSurviving,
       model + ": clustered surviving, residual test / without",
-      r.ClusteredSurviving / std::max(1e-9, kept.ClusteredSurviving),
+      r.ClusteredSurviving / std::max(1e-9, noLayer.ClusteredSurviving),
       0.93);
     Check(r.TrueLost <= 0.005,
       model + ": clustered, residual test, true points lost",

@@ -94,7 +94,7 @@ int main()
     Check(cap == expected, tag + "spread cap", cap, expected, expected);
     if (ratio == 0.5)
     {
-      dmls::PipelineParameters fixedCap;
+      dmls::PipelineParameters fixedCap = defaults;
       fixedCap.Mls.SpreadSizeNoiseFactor = 0.0;
       const dmls::SmoothingResult fixed = dmls::SmoothPointCloud(xyz.data(), count, fixedCap);
       const double adaptive = SphereRms(r), plain = SphereRms(fixed);
@@ -104,8 +104,9 @@ int main()
         static_cast<double>(fixed.Smoothed.SpreadCap),
         defaults.Mls.MaximumSpreadSize,
         defaults.Mls.MaximumSpreadSize);
-      // Measured: 1.028.
-      Check(adaptive <= 1.05 * plain, tag + "RMS adaptive / fixed", adaptive / plain, 0.0, 1.05);
+      // Measured: 1.063 (1.028 without the sparse-layer test, which leaves the
+      // adaptive run unchanged and helps the fixed cap's 96-point spreads).
+      Check(adaptive <= 1.09 * plain, tag + "RMS adaptive / fixed", adaptive / plain, 0.0, 1.09);
     }
   }
   return failures == 0 ? 0 : 1;

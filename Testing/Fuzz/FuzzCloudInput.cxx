@@ -186,6 +186,7 @@ dmls::PipelineParameters MakeParameters(ByteReader& input, int& secondThreads)
   dmls::CoconeParameters& cocone = parameters.Cocone;
   cocone.MaximumEdgeFactor = (c & 16) ? 2.0 : 0.0;
   cocone.SparseSampleFactor = (c & 32) ? 0.0 : 3.0;
+  cocone.SparseLayerFactor = ((b ^ c) & 32) ? 0.0 : 1.5;
   cocone.EdgeSpacingFactor = (c & 32) ? 0.0 : 3.0;
   cocone.MinimumComponentFraction = (c & 64) ? 0.0 : 0.05;
   cocone.Manifold = ((a ^ c) & 4) != 0;

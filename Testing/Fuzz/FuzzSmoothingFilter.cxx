@@ -161,6 +161,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetSampleSide(static_cast<int>(parameters.Side));
   filter->SetMaximumEdgeFactor(parameters.Cocone.MaximumEdgeFactor);
   filter->SetSparseSampleFactor(parameters.Cocone.SparseSampleFactor);
+  filter->SetSparseLayerFactor(parameters.Cocone.SparseLayerFactor);
   filter->SetEdgeSpacingFactor(parameters.Cocone.EdgeSpacingFactor);
   filter->SetMinimumComponentFraction(parameters.Cocone.MinimumComponentFraction);
   filter->SetSpreadMode(static_cast<int>(parameters.Mls.Spread));
