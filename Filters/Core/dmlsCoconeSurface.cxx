@@ -398,10 +398,6 @@ void CoconeParameters::Validate() const
   {
     throw InvalidParameterError("SparseLayerReachNoiseWidths must be a finite number > 0");
   }
-  if (!(this->NoiseWidth >= 0.0) || !std::isfinite(this->NoiseWidth))
-  {
-    throw InvalidParameterError("NoiseWidth must be 0 (unknown) or a finite positive number");
-  }
   if (this->MaximumHoleEdges < 0)
   {
     throw InvalidParameterError("MaximumHoleEdges must be 0 (off) or more");
@@ -480,9 +476,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     std::vector<std::uint8_t> layer;
     if (layerTest)
     {
-      const double noise = parameters.NoiseWidth > 0.0
-        ? parameters.NoiseWidth
-        : EstimateNoiseWidth(points, parameters.Threads);
+      // The same estimate the MLS stage makes (a sample of 4096 fits): cheap.
+      const double noise = EstimateNoiseWidth(points, parameters.Threads);
       if (noise > 0.0)
       {
         layer = FindSparseLayer(samplePoints,

@@ -77,11 +77,6 @@ struct CoconeParameters
   double SparseLayerFactor = 1.5;
   double SparseLayerReachNoiseWidths = 10.0;
   /**
-   * The cloud's noise width in the points' units, when the caller knows it
-   * (0 = estimated from `points` when the layer test needs it).
-   */
-  double NoiseWidth = 0.0;
-  /**
    * Keep at most two triangles per edge, preferring those whose normal agrees
    * best with the pole vectors of their vertices: an edge-manifold surface.
    */

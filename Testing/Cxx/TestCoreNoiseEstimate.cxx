@@ -8,6 +8,7 @@
 // squared. On a smooth sphere, where no spread is too large, the smaller cap
 // may cost only a little accuracy (its gain is on thin parts and curvature:
 // core.accuracy and the benchmark).
+#include "dmlsKernelMLS.h"
 #include "dmlsPipeline.h"
 
 #include <algorithm>
@@ -87,6 +88,15 @@ int main()
     const double low = 0.75 * ratio, high = 1.2 * ratio;
     Check(
       estimate >= low && estimate <= high, tag + "estimated noise / spacing", estimate, low, high);
+    // The public entry point (what the sparse-layer test uses) reads the same
+    // noise on the raw points, in their units.
+    std::vector<dmls::Vec3> raw(count);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      raw[i] = { xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] };
+    }
+    const double direct = dmls::EstimateNoiseWidth(raw) / spacing;
+    Check(direct >= low && direct <= high, tag + "EstimateNoiseWidth / spacing", direct, low, high);
     const double wanted = std::round(defaults.Mls.SpreadSizeNoiseFactor * estimate * estimate);
     const double expected = std::max<double>(
       defaults.Mls.MinimumSpreadSize, std::min<double>(defaults.Mls.MaximumSpreadSize, wanted));
