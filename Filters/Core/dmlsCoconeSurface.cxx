@@ -393,6 +393,10 @@ void CoconeParameters::Validate() const
   {
     throw InvalidParameterError("SparseLayerFactor must be 0 (off) or a finite number >= 1");
   }
+  if (!(this->NoiseWidth >= 0.0) || !std::isfinite(this->NoiseWidth))
+  {
+    throw InvalidParameterError("NoiseWidth must be a finite number >= 0");
+  }
   if (!(this->SparseLayerReachNoiseWidths > 0.0) ||
     !std::isfinite(this->SparseLayerReachNoiseWidths))
   {
@@ -476,8 +480,10 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     std::vector<std::uint8_t> layer;
     if (layerTest)
     {
-      // The same estimate the MLS stage makes (a sample of 4096 fits): cheap.
-      const double noise = EstimateNoiseWidth(points, parameters.Threads);
+      // The estimate the MLS stage makes too (a sample of 4096 fits).
+      const double noise = parameters.NoiseWidth > 0.0
+        ? parameters.NoiseWidth
+        : EstimateNoise(points, parameters.Threads).Noise;
       if (noise > 0.0)
       {
         layer = FindSparseLayer(samplePoints,

@@ -76,6 +76,8 @@ struct CoconeParameters
    */
   double SparseLayerFactor = 1.5;
   double SparseLayerReachNoiseWidths = 10.0;
+  /** The cloud's noise width when already estimated (EstimateNoise); 0 = estimate it here. */
+  double NoiseWidth = 0.0;
   /**
    * Keep at most two triangles per edge, preferring those whose normal agrees
    * best with the pole vectors of their vertices: an edge-manifold surface.

@@ -725,41 +725,29 @@ UnresolvedNoise MeasureUnresolvedNoise(const std::vector<std::uint32_t>& nodes,
   return measured;
 }
 
-/** Medians over a sample of the cloud (0 when no sample point gives a fit). */
-struct NoiseEstimate
-{
-  /** RMS residual of a quadratic fit to a point's 128 nearest. */
-  double Noise = 0.0;
-  /** Spacing those points imply: their disc of radius r holds 128 points, r sqrt(pi / 128). */
-  double Spacing = 0.0;
-};
-
-constexpr std::size_t NoiseSampleCount = 4096;
 constexpr double Pi = 3.14159265358979323846;
 
-/** The noise and spacing of `points` (indexed by `tree`), from an evenly spread sample of at most
- * `sampleCount`. */
-NoiseEstimate EstimateNoise(const std::vector<Vec3>& points,
-  const KdTree& tree,
-  const MlsParameters& parameters,
-  std::size_t sampleCount)
+} // namespace
+
+NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads)
 {
   constexpr std::size_t fitNeighbors = 128;
+  constexpr std::size_t sampleCount = 4096;
   NoiseEstimate estimate;
-  if (points.size() <= fitNeighbors || sampleCount == 0)
+  if (points.size() <= fitNeighbors)
   {
     return estimate;
   }
+  const KdTree tree(points);
   // In Z-order (as PrepareCloud numbers them) a fixed stride spreads the
   // sample over the whole surface; in any order it stays deterministic.
   const std::size_t stride = std::max<std::size_t>(1, points.size() / sampleCount);
   const std::size_t count = (points.size() + stride - 1) / stride;
   std::vector<double> residuals(count, -1.0), spacings(count, 0.0);
-  MlsParameters plain = parameters;
-  plain.Kernel = KernelShape::Box;
-  plain.PolynomialDegree = 2;
+  MlsParameters plain; // box kernel, quadratic
+  plain.Threads = threads;
   ParallelFor(count,
-    parameters.Threads,
+    threads,
     [&](std::size_t begin, std::size_t end)
     {
       std::vector<std::pair<double, KdTree::Index>> nearest;
@@ -794,15 +782,6 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points,
     estimate.Spacing = spacing;
   }
   return estimate;
-}
-
-} // namespace
-
-double EstimateNoiseWidth(const std::vector<Vec3>& points, int threads)
-{
-  MlsParameters parameters;
-  parameters.Threads = threads;
-  return EstimateNoise(points, KdTree(points), parameters, NoiseSampleCount).Noise;
 }
 
 void MlsParameters::Validate() const
@@ -860,6 +839,11 @@ void MlsParameters::Validate() const
   if (!(this->ResidualThreshold >= 0.0) || !std::isfinite(this->ResidualThreshold))
   {
     throw InvalidParameterError("ResidualThreshold must be a finite number >= 0");
+  }
+  if (!(this->KnownNoise.Noise >= 0.0) || !std::isfinite(this->KnownNoise.Noise) ||
+    !(this->KnownNoise.Spacing >= 0.0) || !std::isfinite(this->KnownNoise.Spacing))
+  {
+    throw InvalidParameterError("KnownNoise must hold finite numbers >= 0");
   }
   if (this->MinimumSpreadSize != 0 &&
     (this->MinimumSpreadSize < 6 || this->MinimumSpreadSize > 1000000 ||
@@ -952,8 +936,8 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     parameters.MaximumMoveNoiseWidths > 0.0 || residualTest ||
     (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
   {
-    const KdTree allTree(points);
-    noise = EstimateNoise(points, allTree, parameters, NoiseSampleCount);
+    noise = parameters.KnownNoise.Noise > 0.0 ? parameters.KnownNoise
+                                              : EstimateNoise(points, parameters.Threads);
     result.Noise = noise.Noise;
     result.NoiseToSpacing = noise.Spacing > 0.0 ? noise.Noise / noise.Spacing : 0.0;
   }

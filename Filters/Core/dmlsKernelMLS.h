@@ -41,6 +41,15 @@ enum class KeepRule : std::uint8_t
   NearNearestSurfaceVertex = 1 // within r_s of the nearest surface vertex s
 };
 
+/** The noise of a cloud: medians over an evenly spread sample (0 when nothing could be fitted). */
+struct NoiseEstimate
+{
+  /** RMS residual of a quadratic fit to a point's 128 nearest, in the points' units. */
+  double Noise = 0.0;
+  /** Spacing those points imply: their disc of radius r holds 128 points, r sqrt(pi / 128). */
+  double Spacing = 0.0;
+};
+
 struct MlsParameters
 {
   SpreadMode Spread = SpreadMode::Ball;
@@ -138,6 +147,8 @@ struct MlsParameters
    */
   double MaximumResidualNoiseWidths = 0.0;
   bool DropOutliers = true;
+  /** The cloud's noise when already estimated (EstimateNoise); Noise 0 = estimate it here. */
+  NoiseEstimate KnownNoise;
   int Threads = 0;
 
   void Validate() const;
@@ -189,12 +200,12 @@ struct MlsResult
 };
 
 /**
- * The noise width of a cloud, in its units: the median RMS residual of
- * quadratic fits to the 128 nearest points of an evenly spread sample of 4096
- * points (0 for 128 points or fewer). The keep margin, the move test and the
- * spread cap measure against it.
+ * The noise of a cloud from quadratic fits to the 128 nearest points of an
+ * evenly spread sample of 4096 points (zero for 128 points or fewer). The keep
+ * margin, the move test, the spread cap and the sparse-layer test of the
+ * preliminary surface measure against it.
  */
-double EstimateNoiseWidth(const std::vector<Vec3>& points, int threads = 0);
+NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads = 0);
 
 /**
  * `triangles` index into `points`. `insideDirection` (per point, may be empty)

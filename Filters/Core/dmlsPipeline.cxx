@@ -94,9 +94,18 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   }
 
   start = std::chrono::steady_clock::now();
+  // One noise estimate (a kd-tree over all points and 4096 fits) serves the
+  // sparse-layer test and the MLS stage.
+  CoconeParameters cocone = parameters.Cocone;
+  MlsParameters mls = parameters.Mls;
+  if (cocone.SparseLayerFactor > 0.0 && cocone.NoiseWidth == 0.0 && mls.KnownNoise.Noise == 0.0)
+  {
+    mls.KnownNoise = EstimateNoise(points, mls.Threads);
+    cocone.NoiseWidth = mls.KnownNoise.Noise;
+  }
   result.Sample = SelectSample(result.Balls, parameters.Side, result.Source, result.Warnings);
-  result.Surface = ReconstructCoconeSurface(
-    points, result.Sample, parameters.Cocone, SubRange(progress, 0.45, 0.7));
+  result.Surface =
+    ReconstructCoconeSurface(points, result.Sample, cocone, SubRange(progress, 0.45, 0.7));
   result.Times.SurfaceSeconds = SecondsSince(start);
   Append(result.Warnings, result.Surface.Warnings);
 
@@ -104,7 +113,7 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   result.Smoothed = SmoothWithDelaunayKernel(points,
     result.Surface.Triangles,
     result.Balls.InsideDirection,
-    parameters.Mls,
+    mls,
     SubRange(progress, 0.7, 1.0));
   // The surface faces the way the oriented normals do (edges only fed the kernel).
   OrientTriangles(result.Surface.Triangles, points, result.Smoothed.Normals);

@@ -95,8 +95,8 @@ int main()
     {
       raw[i] = { xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] };
     }
-    const double direct = dmls::EstimateNoiseWidth(raw) / spacing;
-    Check(direct >= low && direct <= high, tag + "EstimateNoiseWidth / spacing", direct, low, high);
+    const double direct = dmls::EstimateNoise(raw).Noise / spacing;
+    Check(direct >= low && direct <= high, tag + "EstimateNoise / spacing", direct, low, high);
     const double wanted = std::round(defaults.Mls.SpreadSizeNoiseFactor * estimate * estimate);
     const double expected = std::max<double>(
       defaults.Mls.MinimumSpreadSize, std::min<double>(defaults.Mls.MaximumSpreadSize, wanted));
