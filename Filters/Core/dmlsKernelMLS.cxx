@@ -122,16 +122,24 @@ Fit FitAndProject(const Vec3& x,
   // moment form of the covariance loses no precision that matters here).
   double totalWeight = 0.0;
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  double xx = 0.0, xy = 0.0, xz = 0.0, yy = 0.0, yz = 0.0, zz = 0.0;
   for (std::uint32_t j : neighbors)
   {
     const Vec3& y = source[j];
     const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - px;
-    const double w = weight(d);
+    const double w = gaussian ? weight(d) : 1.0;
+    const Eigen::Vector3d wd = w * d;
     totalWeight += w;
-    first += w * d;
-    second.noalias() += (w * d) * d.transpose();
+    first += wd;
+    xx += wd(0) * d(0);
+    xy += wd(1) * d(0);
+    xz += wd(2) * d(0);
+    yy += wd(1) * d(1);
+    yz += wd(2) * d(1);
+    zz += wd(2) * d(2);
   }
+  Eigen::Matrix3d second;
+  second << xx, xy, xz, xy, yy, yz, xz, yz, zz;
   if (!(totalWeight > 0.0))
   {
     return fit;
@@ -229,33 +237,59 @@ Fit FitAndProject(const Vec3& x,
   }
   if (quadratic && scale > 0.0)
   {
-    // Normal equations of the scaled 6-column problem, accumulated in fixed
-    // size: a rank test on the 6x6 matrix replaces the QR of the m x 6 one at
-    // a fraction of the cost. Rank-deficient spreads fall back to the plane.
-    Eigen::Matrix<double, 6, 6> normalMatrix = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
-    double heightSquares = 0.0, weightSum = 0.0;
+    // Normal equations of the scaled 6-column problem: the monomials
+    // (1, u, v, u^2, uv, v^2) make the matrix from 15 weighted power sums of u
+    // and v, accumulated in registers. A rank test on the 6x6 matrix replaces
+    // the QR of the m x 6 one at a fraction of the cost. Rank-deficient
+    // spreads fall back to the plane.
+    const double inverseScale = 1.0 / scale;
+    double s0 = 0.0, su = 0.0, sv = 0.0, suu = 0.0, suv = 0.0, svv = 0.0;
+    double suuu = 0.0, suuv = 0.0, suvv = 0.0, svvv = 0.0;
+    double suuuu = 0.0, suuuv = 0.0, suuvv = 0.0, suvvv = 0.0, svvvv = 0.0;
+    double h0 = 0.0, hu = 0.0, hv = 0.0, huu = 0.0, huv = 0.0, hvv = 0.0, hh = 0.0;
     for (std::uint32_t j : neighbors)
     {
       const Vec3& y = source[j];
       const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - q;
-      const double w = weight(Eigen::Vector3d(y[0], y[1], y[2]) - px);
-      const double u = d.dot(e1) / scale, v = d.dot(e2) / scale;
-      Eigen::Matrix<double, 6, 1> phi;
-      phi << 1.0, u, v, u * u, u * v, v * v;
-      for (int r = 0; r < 6; ++r)
-      {
-        const double wr = w * phi(r);
-        for (int c = 0; c <= r; ++c)
-        {
-          normalMatrix(r, c) += wr * phi(c);
-        }
-      }
+      const double w = gaussian ? weight(Eigen::Vector3d(y[0], y[1], y[2]) - px) : 1.0;
+      const double u = d.dot(e1) * inverseScale, v = d.dot(e2) * inverseScale;
       const double h = d.dot(n);
-      rhs += (w * h) * phi;
-      heightSquares += w * h * h;
-      weightSum += w;
+      const double uu = u * u, uv = u * v, vv = v * v;
+      const double wu = w * u, wv = w * v, wuu = w * uu, wuv = w * uv, wvv = w * vv;
+      s0 += w;
+      su += wu;
+      sv += wv;
+      suu += wuu;
+      suv += wuv;
+      svv += wvv;
+      suuu += wuu * u;
+      suuv += wuu * v;
+      suvv += wvv * u;
+      svvv += wvv * v;
+      suuuu += wuu * uu;
+      suuuv += wuu * uv;
+      suuvv += wuu * vv;
+      suvvv += wvv * uv;
+      svvvv += wvv * vv;
+      const double wh = w * h;
+      h0 += wh;
+      hu += wh * u;
+      hv += wh * v;
+      huu += wh * uu;
+      huv += wh * uv;
+      hvv += wh * vv;
+      hh += wh * h;
     }
+    Eigen::Matrix<double, 6, 6> normalMatrix = Eigen::Matrix<double, 6, 6>::Zero();
+    normalMatrix.col(0) << s0, su, sv, suu, suv, svv;
+    normalMatrix.col(1).tail<5>() << suu, suv, suuu, suuv, suvv;
+    normalMatrix.col(2).tail<4>() << svv, suuv, suvv, svvv;
+    normalMatrix.col(3).tail<3>() << suuuu, suuuv, suuvv;
+    normalMatrix.col(4).tail<2>() << suuvv, suvvv;
+    normalMatrix(5, 5) = svvvv;
+    Eigen::Matrix<double, 6, 1> rhs;
+    rhs << h0, hu, hv, huu, huv, hvv;
+    const double heightSquares = hh, weightSum = s0;
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normalMatrix);
     if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-12)
     {
