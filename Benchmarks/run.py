@@ -386,6 +386,13 @@ def machine():
     try:
         commit = subprocess.check_output(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"],
                                          text=True).strip()
+        # Uncommitted changes to the code measured make the label say so.
+        changed = subprocess.check_output(
+            ["git", "-C", ROOT, "status", "--porcelain", "--untracked-files=no", "--",
+             "Filters", "Benchmarks/pcl", "Benchmarks/*.cxx", "Benchmarks/*.h", "CMakeLists.txt"],
+            text=True).strip()
+        if changed:
+            commit += " with uncommitted changes"
     except (OSError, subprocess.CalledProcessError):
         commit = "unknown"
     return {"cpus": os.cpu_count(), "model": model, "memory_gib": memory,

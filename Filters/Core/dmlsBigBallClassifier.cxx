@@ -64,7 +64,7 @@ std::vector<double> MeanNeighborDistances(const std::vector<Vec3>& points,
   {
     return std::vector<double>(points.size(), 0.0);
   }
-  return MeanNeighborDistances(KdTree(points), points, k, threads, progress);
+  return MeanNeighborDistances(KdTree(points, threads), points, k, threads, progress);
 }
 
 std::vector<double> MeanNeighborDistances(const KdTree& tree,

@@ -438,7 +438,7 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const bool layerTest = parameters.SparseLayerFactor > 0.0;
   if ((parameters.SparseSampleFactor > 0.0 || layerTest) && samplePoints.size() > 5)
   {
-    const KdTree tree(samplePoints);
+    const KdTree tree(samplePoints, parameters.Threads);
     const std::vector<double> spacing = MeanNeighborDistances(
       tree, samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.03));
     // Infinite: no point is sparse when only the layer test runs.

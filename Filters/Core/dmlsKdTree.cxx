@@ -2,9 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dmlsKdTree.h"
 
+#include "dmlsParallel.h"
+
 #include <algorithm>
+#include <exception>
 #include <limits>
 #include <numeric>
+#include <thread>
 
 namespace dmls
 {
@@ -14,6 +18,9 @@ namespace
 // tests it saves: the 96-point spreads and 5-nearest spacings of a million
 // points run 10-30 % faster than with 12 (README, speed).
 constexpr std::uint32_t LeafSize = 48;
+
+// Subtrees smaller than this are built on the calling thread.
+constexpr std::uint32_t ParallelBuildMinimum = 1u << 16;
 
 double BoxDistanceSquared(const Vec3& q, const Vec3& lo, const Vec3& hi)
 {
@@ -38,15 +45,30 @@ double BoxFarthestSquared(const Vec3& q, const Vec3& lo, const Vec3& hi)
 }
 } // namespace
 
-KdTree::KdTree(const std::vector<Vec3>& points)
+KdTree::KdTree(const std::vector<Vec3>& points, int threads)
   : Points(&points)
 {
   this->Order.resize(points.size());
   std::iota(this->Order.begin(), this->Order.end(), Index(0));
   this->Nodes.reserve(2 * points.size() / LeafSize + 2);
+  this->BoxMin.reserve(this->Nodes.capacity());
+  this->BoxMax.reserve(this->Nodes.capacity());
+  // The two halves of a split are built on two threads, each level down as long
+  // as threads remain; the nodes end up in the sequential build's order.
+  int parallelLevels = 0;
+  for (int t = ResolveThreadCount(threads); t > 1; t /= 2)
+  {
+    ++parallelLevels;
+  }
   if (!points.empty())
   {
-    this->Build(0, static_cast<std::uint32_t>(points.size()), 0);
+    this->Build(0,
+      static_cast<std::uint32_t>(points.size()),
+      0,
+      parallelLevels,
+      this->Nodes,
+      this->BoxMin,
+      this->BoxMax);
   }
   this->Ordered.reserve(points.size());
   for (Index i : this->Order)
@@ -55,7 +77,13 @@ KdTree::KdTree(const std::vector<Vec3>& points)
   }
 }
 
-std::int32_t KdTree::Build(std::uint32_t begin, std::uint32_t end, int depth)
+std::int32_t KdTree::Build(std::uint32_t begin,
+  std::uint32_t end,
+  int depth,
+  int parallelLevels,
+  std::vector<Node>& nodes,
+  std::vector<Vec3>& boxMin,
+  std::vector<Vec3>& boxMax)
 {
   const auto& pts = *this->Points;
   Vec3 lo{ std::numeric_limits<double>::max(),
@@ -71,12 +99,12 @@ std::int32_t KdTree::Build(std::uint32_t begin, std::uint32_t end, int depth)
       hi[a] = std::max(hi[a], p[a]);
     }
   }
-  const std::int32_t id = static_cast<std::int32_t>(this->Nodes.size());
-  this->Nodes.emplace_back();
-  this->BoxMin.push_back(lo);
-  this->BoxMax.push_back(hi);
-  this->Nodes[id].Begin = begin;
-  this->Nodes[id].End = end;
+  const std::int32_t id = static_cast<std::int32_t>(nodes.size());
+  nodes.emplace_back();
+  boxMin.push_back(lo);
+  boxMax.push_back(hi);
+  nodes[id].Begin = begin;
+  nodes[id].End = end;
   if (end - begin <= LeafSize || depth > 64)
   {
     return id;
@@ -95,12 +123,62 @@ std::int32_t KdTree::Build(std::uint32_t begin, std::uint32_t end, int depth)
     this->Order.begin() + end,
     [&](Index a, Index b)
     { return pts[a][axis] < pts[b][axis] || (pts[a][axis] == pts[b][axis] && a < b); });
-  this->Nodes[id].Axis = static_cast<std::uint8_t>(axis);
-  this->Nodes[id].Split = pts[this->Order[mid]][axis];
-  const std::int32_t left = this->Build(begin, mid, depth + 1);
-  const std::int32_t right = this->Build(mid, end, depth + 1);
-  this->Nodes[id].Left = left;
-  this->Nodes[id].Right = right;
+  nodes[id].Axis = static_cast<std::uint8_t>(axis);
+  nodes[id].Split = pts[this->Order[mid]][axis];
+  std::int32_t left = -1, right = -1;
+  if (parallelLevels > 0 && end - mid >= ParallelBuildMinimum)
+  {
+    // The right half into arrays of its own, appended after the left half.
+    std::vector<Node> rightNodes;
+    std::vector<Vec3> rightMin, rightMax;
+    std::exception_ptr failure;
+    std::thread worker(
+      [&]()
+      {
+        try
+        {
+          this->Build(mid, end, depth + 1, parallelLevels - 1, rightNodes, rightMin, rightMax);
+        }
+        catch (...)
+        {
+          failure = std::current_exception();
+        }
+      });
+    try
+    {
+      left = this->Build(begin, mid, depth + 1, parallelLevels - 1, nodes, boxMin, boxMax);
+    }
+    catch (...)
+    {
+      worker.join();
+      throw;
+    }
+    worker.join();
+    if (failure)
+    {
+      std::rethrow_exception(failure);
+    }
+    const auto offset = static_cast<std::int32_t>(nodes.size());
+    for (Node node : rightNodes)
+    {
+      if (node.Left >= 0)
+      {
+        node.Left += offset;
+        node.Right += offset;
+      }
+      nodes.push_back(node);
+    }
+    boxMin.insert(boxMin.end(), rightMin.begin(), rightMin.end());
+    boxMax.insert(boxMax.end(), rightMax.begin(), rightMax.end());
+    right = offset;
+  }
+  else
+  {
+    left = this->Build(begin, mid, depth + 1, 0, nodes, boxMin, boxMax);
+    right = this->Build(mid, end, depth + 1, 0, nodes, boxMin, boxMax);
+  }
+  nodes[id].Left = left;
+  nodes[id].Right = right;
   return id;
 }
 

@@ -24,8 +24,11 @@ public:
   using Index = std::uint32_t;
 
   KdTree() = default;
-  /** The tree keeps a reference: `points` must outlive it and stay unchanged. */
-  explicit KdTree(const std::vector<Vec3>& points);
+  /**
+   * The tree keeps a reference: `points` must outlive it and stay unchanged.
+   * `threads` (0 = all cores) build large trees in parallel; the tree is the same.
+   */
+  explicit KdTree(const std::vector<Vec3>& points, int threads = 1);
 
   std::size_t Size() const { return this->Points ? this->Points->size() : 0; }
 
@@ -69,7 +72,13 @@ private:
     std::int32_t Left = -1, Right = -1;
     std::uint8_t Axis = 0;
   };
-  std::int32_t Build(std::uint32_t begin, std::uint32_t end, int depth);
+  std::int32_t Build(std::uint32_t begin,
+    std::uint32_t end,
+    int depth,
+    int parallelLevels,
+    std::vector<Node>& nodes,
+    std::vector<Vec3>& boxMin,
+    std::vector<Vec3>& boxMax);
 
   const std::vector<Vec3>* Points = nullptr;
   std::vector<Index> Order;

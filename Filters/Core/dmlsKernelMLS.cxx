@@ -772,7 +772,7 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads)
   {
     return estimate;
   }
-  const KdTree tree(points);
+  const KdTree tree(points, threads);
   // In Z-order (as PrepareCloud numbers them) a fixed stride spreads the
   // sample over the whole surface; in any order it stays deterministic.
   const std::size_t stride = std::max<std::size_t>(1, points.size() / sampleCount);
@@ -996,7 +996,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   {
     surfacePoints.push_back(points[v]);
   }
-  const KdTree surfaceTree(surfacePoints);
+  const KdTree surfaceTree(surfacePoints, parameters.Threads);
   double largestRadius = 0.0;
   for (std::uint32_t v : surfaceVertices)
   {
@@ -1054,7 +1054,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   {
     keptPoints.push_back(points[i]);
   }
-  const KdTree keptTree(keptPoints);
+  const KdTree keptTree(keptPoints, parameters.Threads);
 
   // Spreads (as indices into `points`), stored once and reused by every pass.
   std::vector<std::vector<std::uint32_t>> spreads(keptIndices.size());
@@ -1297,7 +1297,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     {
       nodePositions[a] = result.Positions[nodes[a]];
     }
-    const KdTree nodeTree(nodePositions);
+    const KdTree nodeTree(nodePositions, parameters.Threads);
     const std::vector<std::uint8_t> flipped = OrientAlongSpanningTree(
       nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
     result.Unresolved = MeasureUnresolvedNoise(
@@ -1379,7 +1379,7 @@ MlsResult SmoothWithNearestNeighbors(const std::vector<Vec3>& points,
   result.FitDegree.assign(n, 0);
   result.Kept.assign(n, 1);
   result.OnSurface.assign(n, 0);
-  const KdTree tree(points);
+  const KdTree tree(points, parameters.Threads);
   std::vector<Vec3> current = points, next = points;
   for (int pass = 0; pass < parameters.Passes; ++pass)
   {
