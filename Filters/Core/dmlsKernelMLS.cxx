@@ -1087,11 +1087,13 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
         const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
         const double radius = parameters.SpreadScale * result.SpreadRadius[s];
-        // The cap nearest of the ball (ties by index), in index order like the
-        // ball. Points are in Z-order, so the last spread's reach is a close
-        // guess of this one's: a range query to a little beyond it (grown
-        // until it holds the cap) and a selection give the cap nearest exactly,
-        // at a fraction of a k-nearest search's cost.
+        // The cap nearest of the ball (ties by index). Points are in Z-order,
+        // so the last spread's reach is a close guess of this one's: a range
+        // query to a little beyond it (grown until it holds the cap) and a
+        // selection give the cap nearest exactly, at a fraction of a k-nearest
+        // search's cost. The guess restarts with each parallel block, so the
+        // order the query and the selection leave (that of the fit's sums)
+        // does not depend on the thread count.
         auto takeNearest = [&]()
         {
           hits.clear();
@@ -1099,8 +1101,11 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           {
             hits.push_back(hit.second);
           }
-          std::sort(hits.begin(), hits.end());
         };
+        if (k % ParallelBlockSize == 0)
+        {
+          lastReach = 0.0;
+        }
         double reach = cap > 0 && lastReach > 0.0 ? std::min(radius, 1.15 * lastReach) : radius;
         for (;;)
         {
@@ -1123,10 +1128,6 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           nearest.resize(cap);
           lastReach = std::sqrt(nearest[cap - 1].first);
           takeNearest();
-        }
-        else
-        {
-          std::sort(hits.begin(), hits.end());
         }
         const auto floorSize = static_cast<std::size_t>(parameters.MinimumSpreadSize);
         if (hits.size() < floorSize)

@@ -32,8 +32,10 @@ void ParallelFor(std::size_t count,
   const int workers =
     std::max(1, std::min<int>(ResolveThreadCount(threads), static_cast<int>((count + 255) / 256)));
   // Small chunks keep progress and abort responsive; 64 chunks per worker at least.
+  const std::size_t wanted = count / (static_cast<std::size_t>(workers) * 64);
   const std::size_t chunk =
-    std::max<std::size_t>(64, count / (static_cast<std::size_t>(workers) * 64));
+    std::max<std::size_t>(1, (wanted + ParallelBlockSize - 1) / ParallelBlockSize) *
+    ParallelBlockSize;
   std::atomic<std::size_t> next{ 0 };
   std::atomic<std::size_t> done{ 0 };
   std::atomic<bool> stop{ false };

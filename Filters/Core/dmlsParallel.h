@@ -21,6 +21,13 @@
 namespace dmls
 {
 /**
+ * Chunks begin at multiples of this: a body may carry a guess from one item to
+ * the next within such a block (reset where a block starts) and still not
+ * depend on the thread count.
+ */
+constexpr std::size_t ParallelBlockSize = 64;
+
+/**
  * Run body(begin, end) over [0, count) in chunks on up to `threads` threads
  * (0 = hardware concurrency). The calling thread reports progress through
  * `progress` between chunks; when it returns false the remaining chunks are
