@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The search and ordering primitives every stage relies on, against brute
-// force: kd-tree range and k-nearest queries, the parallel sort, and the
-// Z-order numbering of the prepared cloud.
+// force: kd-tree range and k-nearest queries, the kd-tree's parallel build, the parallel sort, and
+// the Z-order numbering of the prepared cloud.
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
@@ -173,10 +173,53 @@ void TestZOrder(std::mt19937_64& random)
 }
 } // namespace
 
+// Trees of more than 2 x 65,536 points are built on several threads; the
+// spreads rely on the result being the same tree, down to the order in which
+// a range query meets the points.
+void TestParallelBuild(std::mt19937_64& random)
+{
+  const std::vector<dmls::Vec3> points = RandomPoints(200000, random);
+  const dmls::KdTree sequential(points, 1);
+  const dmls::KdTree twoThreads(points, 2);
+  const dmls::KdTree fourThreads(points, 4);
+  bool unorderedSame = true, nearestSame = true, bruteSame = true;
+  std::vector<dmls::KdTree::Index> a, b, c;
+  std::vector<std::pair<double, dmls::KdTree::Index>> na, nb, nc;
+  for (int q = 0; q < 300; ++q)
+  {
+    const dmls::Vec3 query = RandomPoints(1, random)[0];
+    const double radius = 0.01 + 0.0001 * q;
+    sequential.WithinRadiusUnordered(query, radius, a);
+    twoThreads.WithinRadiusUnordered(query, radius, b);
+    fourThreads.WithinRadiusUnordered(query, radius, c);
+    unorderedSame = unorderedSame && a == b && a == c;
+    sequential.KNearest(query, 24, na);
+    twoThreads.KNearest(query, 24, nb);
+    fourThreads.KNearest(query, 24, nc);
+    nearestSame = nearestSame && na == nb && na == nc;
+    if (q < 20)
+    {
+      std::vector<std::pair<double, dmls::KdTree::Index>> brute;
+      for (std::size_t i = 0; i < points.size(); ++i)
+      {
+        brute.emplace_back(
+          dmls::SquaredDistance(query, points[i]), static_cast<dmls::KdTree::Index>(i));
+      }
+      std::partial_sort(brute.begin(), brute.begin() + 24, brute.end());
+      brute.resize(24);
+      bruteSame = bruteSame && nb == brute;
+    }
+  }
+  Expect(unorderedSame, "kd-tree built on 1, 2, 4 threads: range queries meet points alike");
+  Expect(nearestSame, "kd-tree built on 1, 2, 4 threads: the same 24 nearest");
+  Expect(bruteSame, "kd-tree built on 2 threads: 24 nearest equal brute force");
+}
+
 int main()
 {
   std::mt19937_64 random(20261217);
   TestRangeAndNearest(random);
+  TestParallelBuild(random);
   TestParallelSort(random);
   TestZOrder(random);
   return failures == 0 ? 0 : 1;
