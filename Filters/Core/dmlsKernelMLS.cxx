@@ -127,7 +127,7 @@ Fit FitAndProject(const Vec3& x,
   {
     const Vec3& y = source[j];
     const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - px;
-    const double w = gaussian ? weight(d) : 1.0;
+    const double w = weight(d);
     const Eigen::Vector3d wd = w * d;
     totalWeight += w;
     first += wd;
@@ -251,7 +251,7 @@ Fit FitAndProject(const Vec3& x,
     {
       const Vec3& y = source[j];
       const Eigen::Vector3d d = Eigen::Vector3d(y[0], y[1], y[2]) - q;
-      const double w = gaussian ? weight(Eigen::Vector3d(y[0], y[1], y[2]) - px) : 1.0;
+      const double w = weight(Eigen::Vector3d(y[0], y[1], y[2]) - px);
       const double u = d.dot(e1) * inverseScale, v = d.dot(e2) * inverseScale;
       const double h = d.dot(n);
       const double uu = u * u, uv = u * v, vv = v * v;
