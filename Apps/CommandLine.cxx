@@ -603,8 +603,9 @@ const std::vector<Group>& Groups()
         { "--maximum-move-noise-widths",
           nullptr,
           "F",
-          "drop, as an outlier, a kept point that its fit moves farther than F estimated noise "
-          "widths; 0 = off",
+          "drop, as an outlier, a kept point that its fit moves, or that lies over the tangent "
+          "planes of its three nearest surface vertices, farther than F estimated noise widths; 0 "
+          "= off",
           "MaximumMoveNoiseWidths",
           [](Filter* f) { return Shown(f->GetMaximumMoveNoiseWidths()); },
           [](const std::string& o, const std::string& v, Filter* f, Settings&)

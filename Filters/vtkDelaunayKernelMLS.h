@@ -13,7 +13,8 @@
  * neighbour on the surface; a point not on the surface takes the radius of its
  * nearest surface vertex. Points within no surface vertex's radius (nor
  * KeepNoiseWidths noise widths) are outliers (KeepRule), and so are points
- * their fit moves farther than MaximumMoveNoiseWidths noise widths.
+ * their fit moves, or that lie over the tangent planes of their three nearest
+ * surface vertices, farther than MaximumMoveNoiseWidths noise widths.
  * Each kept point is projected onto a plane + polynomial fitted, with the
  * Box (0/1) or Gaussian kernel, to its spread: its 1-ring (ONE_RING) or the
  * kept points within its spread radius (BALL, default). NumberOfPasses Jacobi
@@ -169,9 +170,12 @@ public:
   ///@{
   /**
    * Drop a kept point (to the outliers output) whose projection moves it
-   * farther than this many estimated noise widths (default 4; 0 = off, the
-   * paper). A sample lies within a few noise widths of the surface; an outlier
-   * that the keep margin or a long spread radius let in does not.
+   * farther than this many estimated noise widths, or which lies that high
+   * over the fitted tangent planes of its three nearest surface vertices
+   * (default 4; 0 = off, the paper). A sample lies within a few noise widths
+   * of the surface; an outlier that the keep margin or a long spread radius
+   * let in does not, even inside a group of outliers whose own fits hardly
+   * move them.
    */
   vtkSetClampMacro(MaximumMoveNoiseWidths, double, 0.0, 100.0);
   vtkGetMacro(MaximumMoveNoiseWidths, double);

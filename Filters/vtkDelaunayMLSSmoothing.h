@@ -21,7 +21,8 @@
  *    neighbour on the preliminary surface). Points within no surface vertex's
  *    spread radius (nor KeepNoiseWidths noise widths) are outliers. Each kept
  *    point is projected onto a plane + quadratic fitted to its spread with a
- *    0/1 (Delaunay) kernel; a point its fit moves farther than
+ *    0/1 (Delaunay) kernel; a point that its fit moves, or that lies over the
+ *    tangent planes of its three nearest surface vertices, farther than
  *    MaximumMoveNoiseWidths noise widths is an outlier too.
  *
  * The triangulation of the points is built once.
@@ -395,9 +396,12 @@ public:
   ///@{
   /**
    * Drop a kept point (to the outliers output) whose projection moves it
-   * farther than this many estimated noise widths (default 4; 0 = off, the
-   * paper). A sample lies within a few noise widths of the surface; an outlier
-   * that the keep margin or a long spread radius let in does not.
+   * farther than this many estimated noise widths, or which lies that high
+   * over the fitted tangent planes of its three nearest surface vertices
+   * (default 4; 0 = off, the paper). A sample lies within a few noise widths
+   * of the surface; an outlier that the keep margin or a long spread radius
+   * let in does not, even inside a group of outliers whose own fits hardly
+   * move them.
    */
   vtkSetClampMacro(MaximumMoveNoiseWidths, double, 0.0, 100.0);
   vtkGetMacro(MaximumMoveNoiseWidths, double);

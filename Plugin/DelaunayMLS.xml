@@ -167,7 +167,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumMoveNoiseWidths" command="SetMaximumMoveNoiseWidths" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Drop a kept point, to Outliers, when its fit moves it farther than this many estimated noise widths (default 4; 0 = off, the paper). A sample lies within a few noise widths of the surface it was taken from; an outlier that Keep Noise Widths or a long spread radius let in does not. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
+        <Documentation>Drop a kept point, to Outliers, when its fit moves it farther than this many estimated noise widths, or when it is not a surface vertex and lies that high over the fitted tangent planes of each of its three nearest surface vertices (default 4; 0 = off, the paper). A sample lies within a few noise widths of the surface it was taken from; an outlier that Keep Noise Widths or a long spread radius let in does not, even inside a group of outliers whose own fits hardly move them. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumResidualNoiseWidths" command="SetMaximumResidualNoiseWidths" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
@@ -440,7 +440,7 @@ Surface.
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumMoveNoiseWidths" command="SetMaximumMoveNoiseWidths" number_of_elements="1" default_values="4" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
-        <Documentation>Drop a kept point, to Outliers, when its fit moves it farther than this many estimated noise widths (default 4; 0 = off, the paper). A sample lies within a few noise widths of the surface it was taken from; an outlier that Keep Noise Widths or a long spread radius let in does not. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
+        <Documentation>Drop a kept point, to Outliers, when its fit moves it farther than this many estimated noise widths, or when it is not a surface vertex and lies that high over the fitted tangent planes of each of its three nearest surface vertices (default 4; 0 = off, the paper). A sample lies within a few noise widths of the surface it was taken from; an outlier that Keep Noise Widths or a long spread radius let in does not, even inside a group of outliers whose own fits hardly move them. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumResidualNoiseWidths" command="SetMaximumResidualNoiseWidths" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>

@@ -1235,6 +1235,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const bool noiseKnown = noise.Noise > 0.0;
   const double residualLimit = parameters.MaximumResidualNoiseWidths * noise.Noise;
   const double moveLimit = parameters.MaximumMoveNoiseWidths * noise.Noise;
+  std::vector<std::pair<double, KdTree::Index>> nearestVertices;
   for (std::size_t k = 0; k < keptIndices.size(); ++k)
   {
     const std::uint32_t i = keptIndices[k];
@@ -1245,9 +1246,34 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     // In a thick, sparse layer off the surface that the first pass could not
     // smooth into a sheet (clustered outliers, ghost layers).
     const bool inThickLayer = residualTest && noiseKnown && lastResidual[i] > residualLimit;
-    // Near the surface, but moved farther by its fit than a sample could be.
-    const bool movedTooFar = parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown &&
-      SquaredDistance(current[i], points[i]) > moveLimit * moveLimit;
+    // Near the surface, but farther from it than a sample could be: moved that
+    // far by its own fit, or lying that high over the fitted tangent planes of
+    // its nearest surface vertices. The second catches a layer off the surface
+    // whose points fit a sheet of their own and hardly move; asking three
+    // vertices spares a point next to one whose normal is off.
+    bool movedTooFar = false;
+    if (parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown)
+    {
+      movedTooFar = SquaredDistance(current[i], points[i]) > moveLimit * moveLimit;
+      auto farAbove = [&](std::uint32_t v)
+      {
+        const Vec3& normal = result.Normals[v];
+        return Dot(normal, normal) > 0.5 &&
+          std::abs(Dot(normal, points[i] - current[v])) > moveLimit;
+      };
+      if (!movedTooFar && !result.OnSurface[i] && farAbove(nearestSurface[i]))
+      {
+        surfaceTree.KNearest(points[i], 3, nearestVertices);
+        movedTooFar = std::all_of(nearestVertices.begin(),
+          nearestVertices.end(),
+          [&](const std::pair<double, KdTree::Index>& hit)
+          {
+            const std::uint32_t v = surfaceVertices[hit.second];
+            const Vec3& normal = result.Normals[v];
+            return Dot(normal, normal) <= 0.5 || farAbove(v);
+          });
+      }
+    }
     if (offItsFit || inThickLayer || movedTooFar)
     {
       result.Kept[i] = 0;

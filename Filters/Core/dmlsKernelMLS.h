@@ -131,9 +131,12 @@ struct MlsParameters
   double SheetGapNoiseWidths = 0.75;
   /**
    * Drop a kept point whose projection moves it farther than this many
-   * estimated noise widths (0 = off, the paper). A sample lies within a few
-   * noise widths of the surface it was taken from; an outlier that the keep
-   * margin or a long spread radius let in does not. Measured in the README.
+   * estimated noise widths, or, when it is not a surface vertex, which lies
+   * that high over the fitted tangent planes of each of its three nearest
+   * surface vertices (0 = off, the paper). A sample lies within a few noise
+   * widths of the surface it was taken from; an outlier that the keep margin
+   * or a long spread radius let in does not, even when its neighbours are
+   * outliers too and its own fit hardly moves it. Measured in the README.
    */
   double MaximumMoveNoiseWidths = 4.0;
   /**

@@ -246,8 +246,8 @@ int main(int argc, char* argv[])
     spec.UniformOutliers = 0.02;
     const dmlsbench::NoisyCase outliers = truth.Make(spec);
     const Measure o = RunDelaunayMLS(truth, outliers, Parameters(0));
-    // Measured (15K points): ratio 0.44 / 0.43, 19 % / 19 % of uniform outliers survive
-    // (most projected onto the surface; 26 % / 23 % without the move test), no true
+    // Measured (15K points): ratio 0.44 / 0.42, 19 % / 17 % of uniform outliers survive
+    // (most projected onto the surface; 25 % / 23 % without the move test), no true
     // point lost.
     Check(o.Ratio <= 0.58, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.58);
     Check(o.UniformSurviving <= 0.4,
@@ -261,7 +261,7 @@ int main(int argc, char* argv[])
     const Measure u =
       RunDelaunayMLS(truth, outliers, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
     PrintComparison(model + ": uniform outliers, move test", o, u);
-    // Measured: 0.73x / 0.80x (triceratops / bunny00).
+    // Measured: 0.76x / 0.74x (triceratops / bunny00).
     Check(o.UniformSurviving <= 0.88 * u.UniformSurviving,
       model + ": uniform surviving, move test / without",
       o.UniformSurviving / std::max(1e-9, u.UniformSurviving),
@@ -269,8 +269,8 @@ int main(int argc, char* argv[])
 
     // A clustered group pushed 5-10 sigma off one region is a second sheet:
     // without the sparse-layer test it reaches the preliminary surface (ratio
-    // 0.79 / 0.79, 95 % / 99 % surviving); the test leaves it out (0.65 / 0.53,
-    // 59 % / 31 %, no true point lost). On its own the residual test at 1.1
+    // 0.79 / 0.79, 95 % / 99 % surviving); the test leaves it out (0.64 / 0.48,
+    // 54 % / 16 %, no true point lost). On its own the residual test at 1.1
     // drops the group's thickest parts (0.76 / 0.75, 82 % / 82 %).
     // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.45 / 0.42,
     // clustered surviving 7 % / 2 %, true points lost 1.4 % / 0.7 %
@@ -294,6 +294,18 @@ int main(int argc, char* argv[])
       model + ": clustered, sparse-layer test, true points lost",
       kept.TrueLost,
       0.005);
+    // The move test's second half, the height over the tangent planes of the
+    // three nearest surface vertices, drops the group's points that fit a
+    // sheet of their own and hardly move.
+    const Measure unmoved =
+      RunDelaunayMLS(truth, clustered, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
+    PrintComparison(model + ": clustered outliers, move test", kept, unmoved);
+    // Measured: 0.90x / 0.44x (triceratops / bunny00); the move of a point's
+    // own fit alone left 0.98x / 0.86x.
+    Check(kept.ClusteredSurviving <= 0.95 * unmoved.ClusteredSurviving,
+      model + ": clustered surviving, move test / without",
+      kept.ClusteredSurviving / std::max(1e-9, unmoved.ClusteredSurviving),
+      0.95);
     dmls::PipelineParameters residualAlone =
       WithMls(&dmls::MlsParameters::MaximumResidualNoiseWidths, 1.1);
     residualAlone.Cocone.SparseLayerFactor = 0.0;

@@ -432,8 +432,10 @@ void NonFinite()
 void DensityVariation()
 {
   std::printf("-- a 100x denser patch\n");
-  // Measured with the defaults: 19 of the 3000 sparse points lost (those whose
-  // nearest sample neighbours lie in the patch), none of the patch; RMS 0.0020
+  // Measured with the defaults: 25 of the 3000 sparse points lost (those whose
+  // nearest sample neighbours lie in the patch; 19 before the move test asked
+  // the tangent planes of the nearest surface vertices, 33 when it asked only
+  // the nearest one), none of the patch; RMS 0.0020
   // -> 0.0008 and 0.0007. With the sample's global median as the sparse-sample
   // reference (SparseSampleNeighbors 0 in the core) 2959 of 3000 were lost.
   const PartResult defaults = SmoothDensePatch({});
