@@ -1263,6 +1263,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       };
       if (!movedTooFar && !result.OnSurface[i] && farAbove(nearestSurface[i]))
       {
+        // A vertex without a fitted normal has no say.
         surfaceTree.KNearest(points[i], 3, nearestVertices);
         movedTooFar = std::all_of(nearestVertices.begin(),
           nearestVertices.end(),
