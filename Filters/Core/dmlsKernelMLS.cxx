@@ -1255,13 +1255,12 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     if (parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown)
     {
       movedTooFar = SquaredDistance(current[i], points[i]) > moveLimit * moveLimit;
+      auto hasNormal = [&](std::uint32_t v)
+      { return Dot(result.Normals[v], result.Normals[v]) > 0.5; };
       auto farAbove = [&](std::uint32_t v)
-      {
-        const Vec3& normal = result.Normals[v];
-        return Dot(normal, normal) > 0.5 &&
-          std::abs(Dot(normal, points[i] - current[v])) > moveLimit;
-      };
-      if (!movedTooFar && !result.OnSurface[i] && farAbove(nearestSurface[i]))
+      { return std::abs(Dot(result.Normals[v], points[i] - current[v])) > moveLimit; };
+      const std::uint32_t nearest = nearestSurface[i];
+      if (!movedTooFar && !result.OnSurface[i] && hasNormal(nearest) && farAbove(nearest))
       {
         // A vertex without a fitted normal has no say.
         surfaceTree.KNearest(points[i], 3, nearestVertices);
@@ -1270,8 +1269,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           [&](const std::pair<double, KdTree::Index>& hit)
           {
             const std::uint32_t v = surfaceVertices[hit.second];
-            const Vec3& normal = result.Normals[v];
-            return Dot(normal, normal) <= 0.5 || farAbove(v);
+            return !hasNormal(v) || farAbove(v);
           });
       }
     }

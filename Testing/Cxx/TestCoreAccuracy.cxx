@@ -29,6 +29,12 @@ void Check(bool condition, const std::string& what, double value, double limit)
   }
 }
 
+/** That `with` is at most `factor` times `without` (a change's gain, relative to its absence). */
+void CheckRelative(double with, double without, double factor, const std::string& what)
+{
+  Check(with <= factor * without, what, with / std::max(1e-9, without), factor);
+}
+
 struct Measure
 {
   double Ratio = 0, UniformSurviving = 0, ClusteredSurviving = 0, TrueLost = 0;
@@ -262,10 +268,10 @@ int main(int argc, char* argv[])
       RunDelaunayMLS(truth, outliers, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
     PrintComparison(model + ": uniform outliers, move test", o, u);
     // Measured: 0.76x / 0.74x (triceratops / bunny00).
-    Check(o.UniformSurviving <= 0.88 * u.UniformSurviving,
-      model + ": uniform surviving, move test / without",
-      o.UniformSurviving / std::max(1e-9, u.UniformSurviving),
-      0.88);
+    CheckRelative(o.UniformSurviving,
+      u.UniformSurviving,
+      0.88,
+      model + ": uniform surviving, move test / without");
 
     // A clustered group pushed 5-10 sigma off one region is a second sheet:
     // without the sparse-layer test it reaches the preliminary surface (ratio
@@ -282,14 +288,14 @@ int main(int argc, char* argv[])
     const Measure noLayer =
       RunDelaunayMLS(truth, clustered, WithCocone(&dmls::CoconeParameters::SparseLayerFactor, 0.0));
     PrintComparison(model + ": clustered outliers, sparse-layer test", kept, noLayer);
-    Check(kept.ClusteredSurviving <= 0.7 * noLayer.ClusteredSurviving,
-      model + ": clustered surviving, sparse-layer test / without",
-      kept.ClusteredSurviving / std::max(1e-9, noLayer.ClusteredSurviving),
-      0.7);
-    Check(kept.Ratio <= 0.9 * noLayer.Ratio,
-      model + ": clustered, RMS ratio, sparse-layer test / without",
-      kept.Ratio / noLayer.Ratio,
-      0.9);
+    CheckRelative(kept.ClusteredSurviving,
+      noLayer.ClusteredSurviving,
+      0.7,
+      model + ": clustered surviving, sparse-layer test / without");
+    CheckRelative(kept.Ratio,
+      noLayer.Ratio,
+      0.9,
+      model + ": clustered, RMS ratio, sparse-layer test / without");
     Check(kept.TrueLost <= 0.005,
       model + ": clustered, sparse-layer test, true points lost",
       kept.TrueLost,
@@ -302,10 +308,10 @@ int main(int argc, char* argv[])
     PrintComparison(model + ": clustered outliers, move test", kept, unmoved);
     // Measured: 0.90x / 0.44x (triceratops / bunny00); the move of a point's
     // own fit alone left 0.98x / 0.86x.
-    Check(kept.ClusteredSurviving <= 0.95 * unmoved.ClusteredSurviving,
-      model + ": clustered surviving, move test / without",
-      kept.ClusteredSurviving / std::max(1e-9, unmoved.ClusteredSurviving),
-      0.95);
+    CheckRelative(kept.ClusteredSurviving,
+      unmoved.ClusteredSurviving,
+      0.95,
+      model + ": clustered surviving, move test / without");
     dmls::PipelineParameters residualAlone =
       WithMls(&dmls::MlsParameters::MaximumResidualNoiseWidths, 1.1);
     residualAlone.Cocone.SparseLayerFactor = 0.0;
@@ -313,10 +319,10 @@ int main(int argc, char* argv[])
     PrintComparison(
       model + ": clustered outliers, residual test at 1.1 (no sparse-layer test)", r, noLayer);
     // Measured: 0.87x / 0.83x (triceratops / bunny00).
-    Check(r.ClusteredSurviving <= 0.93 * noLayer.ClusteredSurviving,
-      model + ": clustered surviving, residual test / without",
-      r.ClusteredSurviving / std::max(1e-9, noLayer.ClusteredSurviving),
-      0.93);
+    CheckRelative(r.ClusteredSurviving,
+      noLayer.ClusteredSurviving,
+      0.93,
+      model + ": clustered surviving, residual test / without");
     Check(r.TrueLost <= 0.005,
       model + ": clustered, residual test, true points lost",
       r.TrueLost,
@@ -373,10 +379,10 @@ int main(int argc, char* argv[])
       bare.Ratio);
     Check(
       margin.TrueLost <= 0.004, "elephant 60K sigma 1 %: true points lost", margin.TrueLost, 0.004);
-    Check(margin.TrueLost <= 0.5 * bare.TrueLost,
-      "elephant 60K sigma 1 %: lost with the margin / without",
-      margin.TrueLost / std::max(1e-9, bare.TrueLost),
-      0.5);
+    CheckRelative(margin.TrueLost,
+      bare.TrueLost,
+      0.5,
+      "elephant 60K sigma 1 %: lost with the margin / without");
     Check(margin.Ratio <= 0.55, "elephant 60K sigma 1 %: RMS ratio", margin.Ratio, 0.55);
   }
   {
@@ -414,10 +420,10 @@ int main(int argc, char* argv[])
       ratioOnly / noisy);
     Check(
       defaults <= noisy, "bunny00 20K sigma 0.25 %: thin-part p99 / noisy", defaults / noisy, 1.0);
-    Check(defaults <= 0.93 * ratioOnly,
-      "bunny00 20K sigma 0.25 %: thin-part p99, defaults / ratio split alone",
-      defaults / ratioOnly,
-      0.93);
+    CheckRelative(defaults,
+      ratioOnly,
+      0.93,
+      "bunny00 20K sigma 0.25 %: thin-part p99, defaults / ratio split alone");
   }
   std::printf("%d failed\n", failures);
   return failures == 0 ? 0 : 1;

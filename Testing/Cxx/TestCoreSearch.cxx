@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The search and ordering primitives every stage relies on, against brute
-// force: kd-tree range and k-nearest queries, the kd-tree's parallel build, the parallel sort, and
-// the Z-order numbering of the prepared cloud.
+// force: kd-tree range and k-nearest queries, the kd-tree's parallel build,
+// the parallel sort, and the Z-order numbering of the prepared cloud.
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
@@ -171,7 +171,6 @@ void TestZOrder(std::mt19937_64& random)
   Expect(
     zOrder < 0.1 * inputOrder, "unique points follow a Z-order (steps < 10 % of input order's)");
 }
-} // namespace
 
 // Trees of more than 2 x 65,536 points are built on several threads; the
 // spreads rely on the result being the same tree, down to the order in which
@@ -214,6 +213,7 @@ void TestParallelBuild(std::mt19937_64& random)
   Expect(nearestSame, "kd-tree built on 1, 2, 4 threads: the same 24 nearest");
   Expect(bruteSame, "kd-tree built on 2 threads: 24 nearest equal brute force");
 }
+} // namespace
 
 int main()
 {
