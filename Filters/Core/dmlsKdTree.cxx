@@ -193,16 +193,16 @@ void KdTree::KNearest(const Vec3& query,
   {
     return;
   }
-  // `result` is kept as a max-heap on (distance, index) while searching.
-  auto worse = [](const std::pair<double, Index>& a, const std::pair<double, Index>& b)
-  { return a < b; };
+  // `result` stays sorted while searching: for the few neighbours asked for,
+  // shifting a short array costs less than a heap. `bound` is the distance a
+  // candidate (or a box) must not exceed: ties stay in, for the index order.
+  double bound = maxSquaredDistance;
   std::int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
   while (top > 0)
   {
     const std::int32_t id = stack[--top];
-    const double bound = result.size() == k ? result.front().first : maxSquaredDistance;
     if (BoxDistanceSquared(query, this->BoxMin[id], this->BoxMax[id]) > bound)
     {
       continue;
@@ -212,26 +212,36 @@ void KdTree::KNearest(const Vec3& query,
     {
       for (std::uint32_t i = node.Begin; i < node.End; ++i)
       {
+        const double d2 = SquaredDistance(query, this->Ordered[i]);
+        if (d2 > bound)
+        {
+          continue;
+        }
         const Index idx = this->Order[i];
         if (static_cast<std::int64_t>(idx) == exclude)
         {
           continue;
         }
-        const std::pair<double, Index> candidate(SquaredDistance(query, this->Ordered[i]), idx);
-        if (candidate.first > maxSquaredDistance)
+        const std::pair<double, Index> candidate(d2, idx);
+        if (result.size() == k)
         {
-          continue;
+          if (!(candidate < result.back()))
+          {
+            continue;
+          }
+          result.pop_back();
         }
-        if (result.size() < k)
+        result.push_back(candidate);
+        std::size_t at = result.size() - 1;
+        while (at > 0 && candidate < result[at - 1])
         {
-          result.push_back(candidate);
-          std::push_heap(result.begin(), result.end(), worse);
+          result[at] = result[at - 1];
+          --at;
         }
-        else if (candidate < result.front())
+        result[at] = candidate;
+        if (result.size() == k)
         {
-          std::pop_heap(result.begin(), result.end(), worse);
-          result.back() = candidate;
-          std::push_heap(result.begin(), result.end(), worse);
+          bound = result.back().first;
         }
       }
       continue;
@@ -241,7 +251,6 @@ void KdTree::KNearest(const Vec3& query,
     stack[top++] = leftFirst ? node.Right : node.Left;
     stack[top++] = leftFirst ? node.Left : node.Right;
   }
-  std::sort_heap(result.begin(), result.end(), worse);
 }
 
 void KdTree::KNearestNear(const Vec3& query,
