@@ -320,13 +320,16 @@ void KdTree::WithinRadiusUnordered(const Vec3& query,
     }
     if (node.Left < 0)
     {
+      // Every index is written and kept only when inside: a branch on the
+      // distance would be mispredicted for about every other point.
+      std::size_t count = result.size();
+      result.resize(count + (node.End - node.Begin));
       for (std::uint32_t i = node.Begin; i < node.End; ++i)
       {
-        if (SquaredDistance(query, this->Ordered[i]) <= r2)
-        {
-          result.push_back(this->Order[i]);
-        }
+        result[count] = this->Order[i];
+        count += SquaredDistance(query, this->Ordered[i]) <= r2 ? 1 : 0;
       }
+      result.resize(count);
       continue;
     }
     stack[top++] = node.Left;
