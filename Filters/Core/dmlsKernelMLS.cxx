@@ -1056,8 +1056,40 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   }
   const KdTree keptTree(keptPoints, parameters.Threads);
 
+  // Jacobi passes: every fit of a pass reads the positions of the previous one.
+  std::vector<Vec3> current = points;
+  std::vector<Vec3> next = points;
+  std::vector<std::array<double, 6>> hessians(
+    parameters.RemoveFloatingPoints ? n : 0, std::array<double, 6>{});
+  std::vector<double> lastResidual(residualTest ? n : 0, -1.0);
+  const double passShare = 0.6 / parameters.Passes;
+  const bool sameSide = parameters.SameSideTolerance > 0.0;
   // Spreads (as indices into `points`), stored once and reused by every pass.
   std::vector<std::vector<std::uint32_t>> spreads(keptIndices.size());
+  auto storeFit = [&](std::size_t k, const Fit& fit)
+  {
+    const std::uint32_t i = keptIndices[k];
+    next[i] = fit.Position;
+    result.Normals[i] = fit.Normal;
+    result.FitDegree[i] = fit.Degree;
+    if (residualTest)
+    {
+      lastResidual[i] = fit.Residual;
+    }
+    result.SpreadSize[i] = static_cast<std::int32_t>(spreads[k].size());
+    if (!hessians.empty())
+    {
+      hessians[i] = fit.Hessian;
+    }
+  };
+  // The first pass fits each spread as soon as it is gathered, while its
+  // points are still in cache; it reads the input positions.
+  auto firstPass = [&](std::size_t k, std::uint32_t i, std::uint32_t s)
+  {
+    storeFit(k,
+      FitAndProject(
+        points[i], spreads[k], points, result.SpreadRadius[s], parameters, true, noise.Noise));
+  };
   ParallelFor(
     keptIndices.size(),
     parameters.Threads,
@@ -1082,6 +1114,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
             }
           }
           std::sort(spread.begin(), spread.end());
+          firstPass(k, i, i);
           continue;
         }
         const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
@@ -1142,23 +1175,17 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         {
           spread.push_back(keptIndices[h]);
         }
+        firstPass(k, i, s);
       }
     },
-    SubRange(progress, 0.2, 0.3));
+    SubRange(progress, 0.2, 0.3 + passShare));
+  current.swap(next);
 
-  // Jacobi passes: every fit of a pass reads the positions of the previous one.
-  std::vector<Vec3> current = points;
-  std::vector<Vec3> next = points;
-  std::vector<std::array<double, 6>> hessians(
-    parameters.RemoveFloatingPoints ? n : 0, std::array<double, 6>{});
-  std::vector<double> lastResidual(residualTest ? n : 0, -1.0);
-  const double passShare = 0.6 / parameters.Passes;
-  const bool sameSide = parameters.SameSideTolerance > 0.0;
   std::vector<Vec3> previousNormals;
   std::vector<double> movedSoFar;
-  for (int pass = 0; pass < parameters.Passes; ++pass)
+  for (int pass = 1; pass < parameters.Passes; ++pass)
   {
-    if (sameSide && pass > 0)
+    if (sameSide)
     {
       previousNormals = result.Normals;
       movedSoFar.assign(n, 0.0);
@@ -1179,7 +1206,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           const std::uint32_t i = keptIndices[k];
           const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
           const std::vector<std::uint32_t>* spread = &spreads[k];
-          if (sameSide && pass > 0)
+          if (sameSide)
           {
             // Points whose tangent plane of the last pass passes far from
             // this point lie across a thin part or a sharp edge: leave them out.
@@ -1205,20 +1232,9 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
               spread = &sameSideSpread;
             }
           }
-          const Fit fit = FitAndProject(
-            current[i], *spread, current, result.SpreadRadius[s], parameters, true, noise.Noise);
-          next[i] = fit.Position;
-          result.Normals[i] = fit.Normal;
-          result.FitDegree[i] = fit.Degree;
-          if (residualTest)
-          {
-            lastResidual[i] = fit.Residual;
-          }
-          result.SpreadSize[i] = static_cast<std::int32_t>(spreads[k].size());
-          if (!hessians.empty())
-          {
-            hessians[i] = fit.Hessian;
-          }
+          storeFit(k,
+            FitAndProject(
+              current[i], *spread, current, result.SpreadRadius[s], parameters, true, noise.Noise));
         }
       },
       SubRange(progress, 0.3 + pass * passShare, 0.3 + (pass + 1) * passShare));
