@@ -1211,25 +1211,41 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
             // Points whose tangent plane of the last pass passes far from
             // this point lie across a thin part or a sharp edge: leave them out.
             moved.clear();
+            double farthest = 0.0;
             for (std::uint32_t j : spreads[k])
             {
               moved.push_back(movedSoFar[j]);
-            }
-            const double tolerance = parameters.SameSideTolerance * 1.4826 * Median(moved);
-            sameSideSpread.clear();
-            for (std::uint32_t j : spreads[k])
-            {
               const Vec3& nj = previousNormals[j];
-              if (std::abs(Dot(nj, current[i] - current[j])) <= tolerance || Dot(nj, nj) < 0.5)
+              if (Dot(nj, nj) >= 0.5)
               {
-                sameSideSpread.push_back(j);
+                farthest = std::max(farthest, std::abs(Dot(nj, current[i] - current[j])));
               }
             }
-            if (sameSideSpread.size() >=
-                static_cast<std::size_t>(parameters.MinimumPointsQuadratic) &&
-              2 * sameSideSpread.size() >= spreads[k].size())
+            // The tolerance is scale x the median movement. When at least the
+            // upper half of the movements reach the farthest plane, so does
+            // the median and every point stays (away from bends and thin
+            // parts, most spreads): no selection is needed.
+            const double scale = parameters.SameSideTolerance * 1.4826;
+            const auto reaching = static_cast<std::size_t>(std::count_if(
+              moved.begin(), moved.end(), [&](double m) { return scale * m >= farthest; }));
+            if (reaching < moved.size() - moved.size() / 2)
             {
-              spread = &sameSideSpread;
+              const double tolerance = scale * Median(moved);
+              sameSideSpread.clear();
+              for (std::uint32_t j : spreads[k])
+              {
+                const Vec3& nj = previousNormals[j];
+                if (std::abs(Dot(nj, current[i] - current[j])) <= tolerance || Dot(nj, nj) < 0.5)
+                {
+                  sameSideSpread.push_back(j);
+                }
+              }
+              if (sameSideSpread.size() >=
+                  static_cast<std::size_t>(parameters.MinimumPointsQuadratic) &&
+                2 * sameSideSpread.size() >= spreads[k].size())
+              {
+                spread = &sameSideSpread;
+              }
             }
           }
           storeFit(k,
