@@ -1200,7 +1200,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       [&](std::size_t begin, std::size_t end)
       {
         std::vector<std::uint32_t> sameSideSpread;
-        std::vector<double> moved;
+        std::vector<double> moved, heights;
         for (std::size_t k = begin; k < end; ++k)
         {
           const std::uint32_t i = keptIndices[k];
@@ -1210,16 +1210,18 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           {
             // Points whose tangent plane of the last pass passes far from
             // this point lie across a thin part or a sharp edge: leave them out.
+            // Heights of this point over the spread's last tangent planes; -1
+            // for a point without a normal, which always stays.
             moved.clear();
+            heights.clear();
             double farthest = 0.0;
             for (std::uint32_t j : spreads[k])
             {
               moved.push_back(movedSoFar[j]);
               const Vec3& nj = previousNormals[j];
-              if (Dot(nj, nj) >= 0.5)
-              {
-                farthest = std::max(farthest, std::abs(Dot(nj, current[i] - current[j])));
-              }
+              heights.push_back(
+                Dot(nj, nj) < 0.5 ? -1.0 : std::abs(Dot(nj, current[i] - current[j])));
+              farthest = std::max(farthest, heights.back());
             }
             // The tolerance is scale x the median movement. When at least the
             // upper half of the movements reach the farthest plane, so does
@@ -1232,12 +1234,11 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
             {
               const double tolerance = scale * Median(moved);
               sameSideSpread.clear();
-              for (std::uint32_t j : spreads[k])
+              for (std::size_t t = 0; t < heights.size(); ++t)
               {
-                const Vec3& nj = previousNormals[j];
-                if (std::abs(Dot(nj, current[i] - current[j])) <= tolerance || Dot(nj, nj) < 0.5)
+                if (heights[t] < 0.0 || heights[t] <= tolerance)
                 {
-                  sameSideSpread.push_back(j);
+                  sameSideSpread.push_back(spreads[k][t]);
                 }
               }
               if (sameSideSpread.size() >=
