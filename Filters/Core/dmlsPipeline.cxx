@@ -76,7 +76,7 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   parameters.Cocone.Validate();
   parameters.Mls.Validate();
   SmoothingResult result;
-  result.Cloud = PrepareCloud(xyz, count);
+  result.Cloud = PrepareCloud(xyz, count, parameters.Classifier.Threads);
   if (result.Cloud.NonFiniteCount > 0)
   {
     result.Warnings.push_back(std::to_string(result.Cloud.NonFiniteCount) +

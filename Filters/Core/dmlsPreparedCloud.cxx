@@ -2,35 +2,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dmlsPreparedCloud.h"
 
+#include "dmlsParallel.h"
+
 #include <algorithm>
-#include <cstring>
+#include <functional>
 #include <limits>
-#include <numeric>
-#include <unordered_map>
 
 namespace dmls
 {
 namespace
 {
-struct PointHash
-{
-  std::size_t operator()(const Vec3& p) const
-  {
-    std::size_t h = 1469598103934665603ull;
-    for (double c : p)
-    {
-      if (c == 0.0)
-      {
-        c = 0.0; // -0 and +0 are the same point
-      }
-      std::uint64_t bits;
-      std::memcpy(&bits, &c, sizeof(bits));
-      h ^= bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
-    }
-    return h;
-  }
-};
-
 /** Spreads the low 21 bits of `v` to every third bit. */
 std::uint64_t SpreadBits(std::uint64_t v)
 {
@@ -43,124 +24,168 @@ std::uint64_t SpreadBits(std::uint64_t v)
   return v;
 }
 
-/**
- * Z-order of the points on a 2^21 grid over their box, ties by position in
- * `points`. Neighbours in space become neighbours in memory, which every
- * stage's searches and per-cell loops run faster on; the order depends on
- * the points alone, so results do not depend on the thread count.
- */
-std::vector<std::uint32_t> ZOrder(const std::vector<Vec3>& points)
+bool IsFinitePoint(const double* p)
 {
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(points.size());
-  if (points.empty())
+  // Beyond 1e300 the local frame (centre, diagonal) would overflow: such
+  // coordinates are treated like NaN and reported.
+  const double limit = 1e300;
+  return std::abs(p[0]) <= limit && std::abs(p[1]) <= limit && std::abs(p[2]) <= limit;
+}
+
+/** Input coordinates in lexicographic order (-0 and +0 compare equal). */
+bool LessInput(const double* a, const double* b)
+{
+  for (int k = 0; k < 3; ++k)
   {
-    return {};
-  }
-  Vec3 lo = points[0], hi = points[0];
-  for (const Vec3& p : points)
-  {
-    for (int a = 0; a < 3; ++a)
+    if (a[k] != b[k])
     {
-      lo[a] = std::min(lo[a], p[a]);
-      hi[a] = std::max(hi[a], p[a]);
+      return a[k] < b[k];
     }
   }
-  const double largest = std::max({ hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2] });
-  const double cells = static_cast<double>((1u << 21) - 1);
-  const double toGrid = largest > 0.0 ? cells / largest : 0.0;
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    std::uint64_t code = 0;
-    for (int a = 0; a < 3; ++a)
-    {
-      const double g = std::min(cells, std::max(0.0, (points[i][a] - lo[a]) * toGrid));
-      code |= SpreadBits(static_cast<std::uint64_t>(g)) << a;
-    }
-    keyed[i] = { code, static_cast<std::uint32_t>(i) };
-  }
-  std::sort(keyed.begin(), keyed.end());
-  std::vector<std::uint32_t> order(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i)
-  {
-    order[i] = keyed[i].second;
-  }
-  return order;
+  return false;
+}
+
+bool SameInput(const double* a, const double* b)
+{
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
 }
 } // namespace
 
-PreparedCloud PrepareCloud(const double* xyz, std::size_t count)
+PreparedCloud PrepareCloud(const double* xyz, std::size_t count, int threads)
 {
   PreparedCloud cloud;
   cloud.InputToUnique.assign(count, -1);
-  std::unordered_map<Vec3, std::int64_t, PointHash> seen;
-  seen.reserve(count);
-  std::vector<Vec3> unique;
-  unique.reserve(count);
+  std::vector<std::uint32_t> finite;
+  finite.reserve(count);
   for (std::size_t i = 0; i < count; ++i)
   {
-    const Vec3 p{ xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] };
-    // Beyond 1e300 the local frame (centre, diagonal) would overflow: such
-    // coordinates are treated like NaN and reported.
-    const double limit = 1e300;
-    if (!(std::abs(p[0]) <= limit && std::abs(p[1]) <= limit && std::abs(p[2]) <= limit))
+    if (IsFinitePoint(xyz + 3 * i))
     {
-      ++cloud.NonFiniteCount;
+      finite.push_back(static_cast<std::uint32_t>(i));
+    }
+  }
+  cloud.NonFiniteCount = count - finite.size();
+  if (finite.empty())
+  {
+    return cloud;
+  }
+  // Duplicates do not change the box, so the frame of the unique points is
+  // that of all finite ones.
+  Vec3 lo{ xyz[3 * finite[0]], xyz[3 * finite[0] + 1], xyz[3 * finite[0] + 2] }, hi = lo;
+  for (std::uint32_t i : finite)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = std::min(lo[a], xyz[3 * i + a]);
+      hi[a] = std::max(hi[a], xyz[3 * i + a]);
+    }
+  }
+  // The box centre, not the mean: it is exact to compute and outlier-proof enough.
+  cloud.Origin = 0.5 * lo + 0.5 * hi;
+  // Scaled so that the squares cannot overflow for coordinates up to 1e300.
+  const Vec3 extent = hi - lo;
+  const double largest = std::max({ extent[0], extent[1], extent[2] });
+  const double diagonal = largest > 0.0 ? largest * Norm((1.0 / largest) * extent) : 0.0;
+  cloud.Scale = diagonal > 0.0 ? diagonal : 1.0;
+  const double inv = 1.0 / cloud.Scale;
+  auto local = [&](std::uint32_t i)
+  {
+    const Vec3 p{ xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] };
+    return inv * (p - cloud.Origin);
+  };
+
+  // Z-order on a 2^21 grid over the box of the local points, ties by input
+  // position. Neighbours in space become neighbours in memory, which every
+  // stage's searches and per-cell loops run faster on; the order depends on
+  // the points alone, so results do not depend on the thread count. Exact
+  // duplicates share a grid cell, so one sort also brings them together.
+  Vec3 localLo = local(finite[0]), localHi = localLo;
+  for (std::uint32_t i : finite)
+  {
+    const Vec3 q = local(i);
+    for (int a = 0; a < 3; ++a)
+    {
+      localLo[a] = std::min(localLo[a], q[a]);
+      localHi[a] = std::max(localHi[a], q[a]);
+    }
+  }
+  const double localLargest =
+    std::max({ localHi[0] - localLo[0], localHi[1] - localLo[1], localHi[2] - localLo[2] });
+  const double cells = static_cast<double>((1u << 21) - 1);
+  const double toGrid = localLargest > 0.0 ? cells / localLargest : 0.0;
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(finite.size());
+  ParallelFor(finite.size(),
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const Vec3 q = local(finite[k]);
+        std::uint64_t code = 0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double g = std::min(cells, std::max(0.0, (q[a] - localLo[a]) * toGrid));
+          code |= SpreadBits(static_cast<std::uint64_t>(g)) << a;
+        }
+        keyed[k] = { code, finite[k] };
+      }
+    },
+    {});
+  std::vector<std::uint32_t>().swap(finite);
+  ParallelSort(keyed.begin(), keyed.end(), std::less<>(), threads);
+
+  // Each run of one grid cell: its first input point of each distinct
+  // position represents the others and keeps its place in the order.
+  cloud.Points.reserve(keyed.size());
+  cloud.UniqueToInput.reserve(keyed.size());
+  std::vector<std::uint32_t> byPosition;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> group; // (input, its representative)
+  for (std::size_t begin = 0; begin < keyed.size();)
+  {
+    std::size_t end = begin + 1;
+    while (end < keyed.size() && keyed[end].first == keyed[begin].first)
+    {
+      ++end;
+    }
+    if (end - begin == 1)
+    {
+      cloud.InputToUnique[keyed[begin].second] = static_cast<std::int64_t>(cloud.Points.size());
+      cloud.Points.push_back(local(keyed[begin].second));
+      cloud.UniqueToInput.push_back(keyed[begin].second);
+      begin = end;
       continue;
     }
-    const auto inserted = seen.emplace(p, static_cast<std::int64_t>(unique.size()));
-    if (inserted.second)
+    byPosition.clear();
+    for (std::size_t k = begin; k < end; ++k)
     {
-      unique.push_back(p);
-      cloud.UniqueToInput.push_back(static_cast<std::int64_t>(i));
+      byPosition.push_back(keyed[k].second);
     }
-    else
+    std::stable_sort(byPosition.begin(),
+      byPosition.end(),
+      [xyz](std::uint32_t a, std::uint32_t b) { return LessInput(xyz + 3 * a, xyz + 3 * b); });
+    group.clear();
+    for (std::size_t k = 0; k < byPosition.size(); ++k)
     {
-      ++cloud.DuplicateCount;
+      const bool repeats = k > 0 && SameInput(xyz + 3 * byPosition[k], xyz + 3 * byPosition[k - 1]);
+      group.push_back({ byPosition[k], repeats ? group.back().second : byPosition[k] });
     }
-    cloud.InputToUnique[i] = inserted.first->second;
-  }
-  if (!unique.empty())
-  {
-    Vec3 lo = unique[0], hi = unique[0];
-    for (const Vec3& p : unique)
+    // Back to input order: a representative comes before its duplicates.
+    std::sort(group.begin(), group.end());
+    for (const auto& [i, first] : group)
     {
-      for (int a = 0; a < 3; ++a)
+      if (first == i)
       {
-        lo[a] = std::min(lo[a], p[a]);
-        hi[a] = std::max(hi[a], p[a]);
+        cloud.InputToUnique[i] = static_cast<std::int64_t>(cloud.Points.size());
+        cloud.Points.push_back(local(i));
+        cloud.UniqueToInput.push_back(i);
+      }
+      else
+      {
+        cloud.InputToUnique[i] = cloud.InputToUnique[first];
+        ++cloud.DuplicateCount;
       }
     }
-    // The box centre, not the mean: it is exact to compute and outlier-proof enough.
-    cloud.Origin = 0.5 * lo + 0.5 * hi;
-    // Scaled so that the squares cannot overflow for coordinates up to 1e300.
-    const Vec3 extent = hi - lo;
-    const double largest = std::max({ extent[0], extent[1], extent[2] });
-    const double diagonal = largest > 0.0 ? largest * Norm((1.0 / largest) * extent) : 0.0;
-    cloud.Scale = diagonal > 0.0 ? diagonal : 1.0;
-  }
-  const double inv = 1.0 / cloud.Scale;
-  for (Vec3& p : unique)
-  {
-    p = inv * (p - cloud.Origin);
-  }
-  // Unique points are numbered in Z-order, not in input order.
-  const std::vector<std::uint32_t> order = ZOrder(unique);
-  std::vector<std::int64_t> rank(unique.size());
-  std::vector<std::int64_t> firstInput(unique.size());
-  cloud.Points.resize(unique.size());
-  for (std::size_t r = 0; r < order.size(); ++r)
-  {
-    cloud.Points[r] = unique[order[r]];
-    firstInput[r] = cloud.UniqueToInput[order[r]];
-    rank[order[r]] = static_cast<std::int64_t>(r);
-  }
-  cloud.UniqueToInput.swap(firstInput);
-  for (std::int64_t& u : cloud.InputToUnique)
-  {
-    if (u >= 0)
-    {
-      u = rank[static_cast<std::size_t>(u)];
-    }
+    begin = end;
   }
   return cloud;
 }

@@ -45,8 +45,11 @@ struct PreparedCloud
   }
 };
 
-/** `xyz` holds `count` interleaved points. */
-PreparedCloud PrepareCloud(const double* xyz, std::size_t count);
+/**
+ * `xyz` holds `count` interleaved points (fewer than 2^32); `threads` as in
+ * ParallelFor, the result is the same for any.
+ */
+PreparedCloud PrepareCloud(const double* xyz, std::size_t count, int threads = 0);
 
 /** Affine dimension of the unique points (0..3), with a relative tolerance. */
 int AffineDimension(const std::vector<Vec3>& points);
