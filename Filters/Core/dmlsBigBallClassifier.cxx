@@ -462,14 +462,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
       continue;
     }
     DelaunayBall ball;
-    ball.Center = centers[c];
-    ball.Radius = radii[c];
     ball.Label = !big[c] ? BallLabel::Small : (outer[c] ? BallLabel::Outer : BallLabel::Inner);
-    for (int i = 0; i < 4; ++i)
-    {
-      ball.Vertices[i] = cells[c]->vertex(i)->info();
-    }
-    std::sort(ball.Vertices.begin(), ball.Vertices.end());
     switch (ball.Label)
     {
       case BallLabel::Small:
@@ -482,6 +475,17 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
         ++result.InnerCount;
         break;
     }
+    if (ball.Label == BallLabel::Small && !parameters.KeepBalls)
+    {
+      continue; // most cells: nothing to add, and reading their vertices misses the cache
+    }
+    ball.Center = centers[c];
+    ball.Radius = radii[c];
+    for (int i = 0; i < 4; ++i)
+    {
+      ball.Vertices[i] = cells[c]->vertex(i)->info();
+    }
+    std::sort(ball.Vertices.begin(), ball.Vertices.end());
     if (ball.Label != BallLabel::Small)
     {
       const double sign = orientationOuter[c] ? -1.0 : 1.0;
