@@ -704,7 +704,11 @@ def write(output, quick=False, readme=None):
                     float(machine.get("seconds", 0) or 0) / 60.0,
                     "" if machine.get("pcl", "True") == "True" else "; **PCL peers left out**"))
     text.append("")
-    text.append("Command: `/usr/bin/python3 Benchmarks/run.py%s`." % (" --quick" if quick else ""))
+    tunables = machine.get("tunables", "")
+    text.append("Command: `/usr/bin/python3 Benchmarks/run.py%s`; every tool ran with %s." % (
+        " --quick" if quick else "",
+        "`GLIBC_TUNABLES=%s` (transparent huge pages for malloc, what the `delaunaymls` program "
+        "sets for itself)" % tunables if tunables else "glibc's default malloc settings"))
     text.append("")
     text.append("**Cases.** Points sampled uniformly by area on a true surface (%s points per case "
                 "in the grid), Gaussian noise σ as a fraction of the bounding-box diagonal, "

@@ -79,6 +79,15 @@ MEASURED = ["kept", "ratio", "rms", "mean", "p99", "max", "uniform_surviving",
             "move_p99", "move_max"]
 
 
+# Every tool runs with glibc's transparent huge pages for malloc, as the
+# delaunaymls program sets for itself: large arrays are then faulted in 2 MiB
+# at a time (DelaunayMLS at 1M points about 12 % faster, CGAL's Delaunay a
+# little). A GLIBC_TUNABLES of the caller's own is kept.
+HUGE_PAGES = "glibc.malloc.hugetlb=1"
+TOOL_ENVIRONMENT = dict(os.environ)
+TOOL_ENVIRONMENT.setdefault("GLIBC_TUNABLES", HUGE_PAGES)
+
+
 class Runner:
     """Runs one step per process; remembers failures instead of stopping."""
 
@@ -95,7 +104,7 @@ class Runner:
         err_path = os.path.join(self.work, name + ".stderr")
         start = time.monotonic()
         with open(out_path, "w") as out, open(err_path, "w") as err:
-            process = subprocess.Popen(command, stdout=out, stderr=err)
+            process = subprocess.Popen(command, stdout=out, stderr=err, env=TOOL_ENVIRONMENT)
             timer = threading.Timer(self.timeout, os.kill, (process.pid, signal.SIGKILL))
             timer.start()
             try:
@@ -397,6 +406,7 @@ def machine():
         commit = "unknown"
     return {"cpus": os.cpu_count(), "model": model, "memory_gib": memory,
             "system": platform.platform(), "commit": commit,
+            "tunables": TOOL_ENVIRONMENT.get("GLIBC_TUNABLES", ""),
             "date": datetime.date.today().isoformat()}
 
 

@@ -87,6 +87,13 @@ delaunaymls_cli_test(help ARGS --help
     --radius-clamp --residual-threshold --maximum-spread-size --threads --help --version
     "(default 1.5)" "(default inner)" "(default any)" "Exit status")
 delaunaymls_cli_test(version ARGS --version STDOUT_HAS "delaunaymls ${PROJECT_VERSION} (VTK ")
+# The program restarts itself with glibc's huge pages for malloc unless the
+# environment already sets GLIBC_TUNABLES (even empty), which it keeps.
+delaunaymls_cli_test(huge_pages ARGS --version
+  STDOUT_HAS "malloc: transparent huge pages, GLIBC_TUNABLES=glibc.malloc.hugetlb=1")
+set_tests_properties(cli.huge_pages PROPERTIES ENVIRONMENT_MODIFICATION "GLIBC_TUNABLES=unset:")
+delaunaymls_cli_test(own_tunables ARGS --version STDOUT_HAS "malloc: the C library's defaults")
+set_tests_properties(cli.own_tunables PROPERTIES ENVIRONMENT "GLIBC_TUNABLES=")
 delaunaymls_cli_test(no-arguments EXPECT usage ONE_LINE_ERROR STDERR_HAS "no input file")
 delaunaymls_cli_test(no-output ARGS "${_cli_data}/cloud_le.ply" EXPECT usage ONE_LINE_ERROR
   STDERR_HAS "no output file")
