@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <deque>
+#include <functional>
 #include <queue>
 #include <sstream>
 
@@ -310,30 +311,18 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
         }
       }
     }
-    // Cell -> points whose polar pair it belongs to (CSR).
-    std::vector<std::size_t> poleOffset(cellCount + 1, 0);
+    // (cell, point) for each point's polar pair, by cell and then point: far
+    // fewer entries than cells, so sorted pairs cost less than a table per cell.
+    std::vector<std::pair<std::size_t, std::uint32_t>> poleOf;
     for (std::uint32_t v = 0; v < n; ++v)
     {
       if (secondPole[v] >= 0)
       {
-        ++poleOffset[firstPole[v] + 1];
-        ++poleOffset[secondPole[v] + 1];
+        poleOf.emplace_back(static_cast<std::size_t>(firstPole[v]), v);
+        poleOf.emplace_back(static_cast<std::size_t>(secondPole[v]), v);
       }
     }
-    for (std::size_t c = 0; c < cellCount; ++c)
-    {
-      poleOffset[c + 1] += poleOffset[c];
-    }
-    std::vector<std::uint32_t> polePoints(poleOffset[cellCount]);
-    std::vector<std::size_t> fill(poleOffset.begin(), poleOffset.end() - 1);
-    for (std::uint32_t v = 0; v < n; ++v)
-    {
-      if (secondPole[v] >= 0)
-      {
-        polePoints[fill[firstPole[v]]++] = v;
-        polePoints[fill[secondPole[v]]++] = v;
-      }
-    }
+    ParallelSort(poleOf.begin(), poleOf.end(), std::less<>(), parameters.Threads);
     std::size_t visited = 0;
     while (!heap.empty())
     {
@@ -366,9 +355,11 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
         const double w = cosine(c, static_cast<std::size_t>(t));
         offer(static_cast<std::size_t>(t), w > 0.0 ? isOuter : !isOuter, confidence * std::abs(w));
       }
-      for (std::size_t k = poleOffset[c]; k < poleOffset[c + 1]; ++k)
+      auto pole = std::lower_bound(
+        poleOf.begin(), poleOf.end(), std::pair<std::size_t, std::uint32_t>(c, 0), std::less<>());
+      for (; pole != poleOf.end() && pole->first == c; ++pole)
       {
-        const std::uint32_t v = polePoints[k];
+        const std::uint32_t v = pole->second;
         const std::size_t partner = static_cast<std::size_t>(
           firstPole[v] == static_cast<std::int64_t>(c) ? secondPole[v] : firstPole[v]);
         const Vec3 a = centers[c] - points[v], b = centers[partner] - points[v];
