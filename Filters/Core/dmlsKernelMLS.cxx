@@ -12,10 +12,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <queue>
 #include <string>
+#include <thread>
 
 namespace dmls
 {
@@ -382,41 +384,104 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
     double Weight;
     std::uint32_t A, B;
   };
-  std::vector<Edge> edges;
-  edges.reserve(m * k);
   auto isNeighbor = [&](std::size_t of, std::size_t other)
   {
     const auto begin = nearest.begin() + static_cast<std::ptrdiff_t>(of * k);
     return std::find(begin, begin + static_cast<std::ptrdiff_t>(k), other) !=
       begin + static_cast<std::ptrdiff_t>(k);
   };
-  for (std::size_t a = 0; a < m; ++a)
+  auto heavierFirst = [](const Edge& x, const Edge& y)
   {
-    const Vec3& na = normals[nodes[a]];
-    for (std::size_t t = 0; t < k; ++t)
+    if (x.Weight != y.Weight)
     {
-      const std::uint32_t b = nearest[a * k + t];
-      // A pair that are each other's neighbours enters once, from its lower end.
-      if (b != a && (b > a || !isNeighbor(b, a)))
+      return x.Weight > y.Weight;
+    }
+    return x.A != y.A ? x.A < y.A : x.B < y.B;
+  };
+  // Each thread gathers and sorts the edges of its own nodes, then the runs are
+  // merged: the order is total, so the result is one sort's.
+  const std::size_t runs = std::max<std::size_t>(
+    1, std::min<std::size_t>(static_cast<std::size_t>(ResolveThreadCount(threads)), m / 65536));
+  std::vector<std::vector<Edge>> runEdges(runs);
+  auto gather = [&](std::size_t r)
+  {
+    std::vector<Edge>& own = runEdges[r];
+    own.reserve((m * (r + 1) / runs - m * r / runs) * k);
+    for (std::size_t a = m * r / runs; a < m * (r + 1) / runs; ++a)
+    {
+      const Vec3& na = normals[nodes[a]];
+      for (std::size_t t = 0; t < k; ++t)
       {
-        edges.push_back({ std::abs(Dot(na, normals[nodes[b]])),
-          static_cast<std::uint32_t>(std::min<std::size_t>(a, b)),
-          static_cast<std::uint32_t>(std::max<std::size_t>(a, b)) });
+        const std::uint32_t b = nearest[a * k + t];
+        // A pair that are each other's neighbours enters once, from its lower end.
+        if (b != a && (b > a || !isNeighbor(b, a)))
+        {
+          own.push_back({ std::abs(Dot(na, normals[nodes[b]])),
+            static_cast<std::uint32_t>(std::min<std::size_t>(a, b)),
+            static_cast<std::uint32_t>(std::max<std::size_t>(a, b)) });
+        }
+      }
+    }
+    std::sort(own.begin(), own.end(), heavierFirst);
+  };
+  {
+    std::vector<std::exception_ptr> failures(runs);
+    std::vector<std::thread> pool;
+    for (std::size_t r = 1; r < runs; ++r)
+    {
+      pool.emplace_back(
+        [&, r]
+        {
+          try
+          {
+            gather(r);
+          }
+          catch (...)
+          {
+            failures[r] = std::current_exception();
+          }
+        });
+    }
+    try
+    {
+      gather(0);
+    }
+    catch (...)
+    {
+      failures[0] = std::current_exception();
+    }
+    for (std::thread& thread : pool)
+    {
+      thread.join();
+    }
+    for (const std::exception_ptr& failure : failures)
+    {
+      if (failure)
+      {
+        std::rethrow_exception(failure);
       }
     }
   }
-  ParallelSort(
-    edges.begin(),
-    edges.end(),
-    [](const Edge& x, const Edge& y)
+  std::vector<Edge> edges;
+  if (runs == 1)
+  {
+    edges.swap(runEdges[0]);
+  }
+  else
+  {
+    std::size_t total = 0;
+    for (const auto& run : runEdges)
     {
-      if (x.Weight != y.Weight)
-      {
-        return x.Weight > y.Weight;
-      }
-      return x.A != y.A ? x.A < y.A : x.B < y.B;
-    },
-    threads);
+      total += run.size();
+    }
+    edges.reserve(total);
+    for (auto& run : runEdges)
+    {
+      const auto middle = edges.insert(edges.end(), run.begin(), run.end());
+      std::inplace_merge(edges.begin(), middle, edges.end(), heavierFirst);
+      std::vector<Edge>().swap(run);
+    }
+  }
   std::vector<std::uint32_t> forest(m), pieceOf(m);
   std::iota(forest.begin(), forest.end(), 0u);
   std::iota(pieceOf.begin(), pieceOf.end(), 0u);
