@@ -53,6 +53,10 @@ bool SameInput(const double* a, const double* b)
 
 PreparedCloud PrepareCloud(const double* xyz, std::size_t count, int threads)
 {
+  if (count > std::numeric_limits<std::uint32_t>::max())
+  {
+    throw InvalidParameterError("more than 2^32 - 1 points: split the cloud");
+  }
   PreparedCloud cloud;
   cloud.InputToUnique.assign(count, -1);
   std::vector<std::uint32_t> finite;
