@@ -66,7 +66,7 @@ void Triangulate(const std::vector<Vec3>& points,
     // Chunks of the spatial order (rounds of growing size over the whole
     // box), each inserted by CGAL's parallel range insertion: progress and
     // abort between chunks.
-    constexpr std::size_t chunks = 8;
+    constexpr std::size_t chunks = 16;
     std::vector<std::pair<Point, std::uint32_t>> chunk;
     for (std::size_t c = 0; c < chunks; ++c)
     {
