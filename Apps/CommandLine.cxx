@@ -855,9 +855,10 @@ std::string Usage()
       Wrap(out, head, help);
     }
   }
-  out << "\nEnvironment: unless GLIBC_TUNABLES is set, the program starts itself again with\n"
-         "GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (huge pages for its large arrays, about 12 % faster\n"
-         "on a million points); GLIBC_TUNABLES= (empty) keeps the C library's defaults.\n";
+  out
+    << "\nEnvironment: unless GLIBC_TUNABLES is set, the program starts itself again with\n"
+       "GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (huge pages for its large arrays, about 12 % faster\n"
+       "on a million points); GLIBC_TUNABLES= (empty) keeps the C library's defaults.\n";
   out << "\nExit status: 0 on success, 1 when the work failed, 2 for a bad command line.\n";
   return out.str();
 }
