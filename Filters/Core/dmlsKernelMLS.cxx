@@ -12,12 +12,10 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <limits>
 #include <numeric>
 #include <queue>
 #include <string>
-#include <thread>
 
 namespace dmls
 {
@@ -424,44 +422,7 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
     }
     std::sort(own.begin(), own.end(), heavierFirst);
   };
-  {
-    std::vector<std::exception_ptr> failures(runs);
-    std::vector<std::thread> pool;
-    for (std::size_t r = 1; r < runs; ++r)
-    {
-      pool.emplace_back(
-        [&, r]
-        {
-          try
-          {
-            gather(r);
-          }
-          catch (...)
-          {
-            failures[r] = std::current_exception();
-          }
-        });
-    }
-    try
-    {
-      gather(0);
-    }
-    catch (...)
-    {
-      failures[0] = std::current_exception();
-    }
-    for (std::thread& thread : pool)
-    {
-      thread.join();
-    }
-    for (const std::exception_ptr& failure : failures)
-    {
-      if (failure)
-      {
-        std::rethrow_exception(failure);
-      }
-    }
-  }
+  ParallelRuns(runs, gather);
   std::vector<Edge> edges;
   if (runs == 1)
   {

@@ -93,4 +93,40 @@ void ParallelFor(std::size_t count,
     throw AbortedError();
   }
 }
+
+void ParallelRuns(std::size_t runs, const std::function<void(std::size_t)>& body)
+{
+  std::vector<std::exception_ptr> failures(runs);
+  auto run = [&](std::size_t r)
+  {
+    try
+    {
+      body(r);
+    }
+    catch (...)
+    {
+      failures[r] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t r = 1; r < runs; ++r)
+  {
+    pool.emplace_back(run, r);
+  }
+  if (runs > 0)
+  {
+    run(0);
+  }
+  for (auto& thread : pool)
+  {
+    thread.join();
+  }
+  for (const std::exception_ptr& failure : failures)
+  {
+    if (failure)
+    {
+      std::rethrow_exception(failure);
+    }
+  }
+}
 } // namespace dmls

@@ -38,6 +38,14 @@ void ParallelFor(std::size_t count,
   const std::function<void(std::size_t, std::size_t)>& body,
   const ProgressCallback& progress);
 
+/**
+ * Run body(r) for r in [0, runs), each on a thread of its own (run 0 on the
+ * calling thread), for a few large independent jobs that ParallelFor's
+ * chunking would put on one thread. The first exception thrown is rethrown
+ * after all runs have ended.
+ */
+void ParallelRuns(std::size_t runs, const std::function<void(std::size_t)>& body);
+
 /** Number of threads `threads` resolves to (0 = hardware concurrency, at least 1). */
 int ResolveThreadCount(int threads);
 
