@@ -388,61 +388,51 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
     return std::find(begin, begin + static_cast<std::ptrdiff_t>(k), other) !=
       begin + static_cast<std::ptrdiff_t>(k);
   };
-  auto heavierFirst = [](const Edge& x, const Edge& y)
-  {
-    if (x.Weight != y.Weight)
-    {
-      return x.Weight > y.Weight;
-    }
-    return x.A != y.A ? x.A < y.A : x.B < y.B;
-  };
-  // Each thread gathers and sorts the edges of its own nodes, then the runs are
-  // merged: the order is total, so the result is one sort's.
+  // Each thread gathers the edges of its own nodes; the order is total, so the
+  // sort gives the same edges whatever the thread count.
   const std::size_t runs = std::max<std::size_t>(
     1, std::min<std::size_t>(static_cast<std::size_t>(ResolveThreadCount(threads)), m / 65536));
   std::vector<std::vector<Edge>> runEdges(runs);
-  auto gather = [&](std::size_t r)
-  {
-    std::vector<Edge>& own = runEdges[r];
-    own.reserve((m * (r + 1) / runs - m * r / runs) * k);
-    for (std::size_t a = m * r / runs; a < m * (r + 1) / runs; ++a)
+  ParallelRuns(runs,
+    [&](std::size_t r)
     {
-      const Vec3& na = normals[nodes[a]];
-      for (std::size_t t = 0; t < k; ++t)
+      std::vector<Edge>& own = runEdges[r];
+      own.reserve((m * (r + 1) / runs - m * r / runs) * k);
+      for (std::size_t a = m * r / runs; a < m * (r + 1) / runs; ++a)
       {
-        const std::uint32_t b = nearest[a * k + t];
-        // A pair that are each other's neighbours enters once, from its lower end.
-        if (b != a && (b > a || !isNeighbor(b, a)))
+        const Vec3& na = normals[nodes[a]];
+        for (std::size_t t = 0; t < k; ++t)
         {
-          own.push_back({ std::abs(Dot(na, normals[nodes[b]])),
-            static_cast<std::uint32_t>(std::min<std::size_t>(a, b)),
-            static_cast<std::uint32_t>(std::max<std::size_t>(a, b)) });
+          const std::uint32_t b = nearest[a * k + t];
+          // A pair that are each other's neighbours enters once, from its lower end.
+          if (b != a && (b > a || !isNeighbor(b, a)))
+          {
+            own.push_back({ std::abs(Dot(na, normals[nodes[b]])),
+              static_cast<std::uint32_t>(std::min<std::size_t>(a, b)),
+              static_cast<std::uint32_t>(std::max<std::size_t>(a, b)) });
+          }
         }
       }
-    }
-    std::sort(own.begin(), own.end(), heavierFirst);
-  };
-  ParallelRuns(runs, gather);
+    });
   std::vector<Edge> edges;
-  if (runs == 1)
+  edges.swap(runEdges[0]);
+  for (std::size_t r = 1; r < runs; ++r)
   {
-    edges.swap(runEdges[0]);
+    edges.insert(edges.end(), runEdges[r].begin(), runEdges[r].end());
+    std::vector<Edge>().swap(runEdges[r]);
   }
-  else
-  {
-    std::size_t total = 0;
-    for (const auto& run : runEdges)
+  ParallelSort(
+    edges.begin(),
+    edges.end(),
+    [](const Edge& x, const Edge& y)
     {
-      total += run.size();
-    }
-    edges.reserve(total);
-    for (auto& run : runEdges)
-    {
-      const auto middle = edges.insert(edges.end(), run.begin(), run.end());
-      std::inplace_merge(edges.begin(), middle, edges.end(), heavierFirst);
-      std::vector<Edge>().swap(run);
-    }
-  }
+      if (x.Weight != y.Weight)
+      {
+        return x.Weight > y.Weight;
+      }
+      return x.A != y.A ? x.A < y.A : x.B < y.B;
+    },
+    threads);
   std::vector<std::uint32_t> forest(m), pieceOf(m);
   std::iota(forest.begin(), forest.end(), 0u);
   std::iota(pieceOf.begin(), pieceOf.end(), 0u);

@@ -98,7 +98,9 @@ PreparedCloud PrepareCloud(const double* xyz, std::size_t count, int threads)
     return inv * (p - cloud.Origin);
   };
 
-  // Z-order on a 2^21 grid over the box of the local points, ties by input
+  // Z-order on a 2^21 grid over the box of the local points (computed from
+  // them, not mapped from the input box, which could differ in the last bit),
+  // ties by input
   // position. Neighbours in space become neighbours in memory, which every
   // stage's searches and per-cell loops run faster on; the order depends on
   // the points alone, so results do not depend on the thread count. Exact
@@ -142,6 +144,12 @@ PreparedCloud PrepareCloud(const double* xyz, std::size_t count, int threads)
   // position represents the others and keeps its place in the order.
   cloud.Points.reserve(keyed.size());
   cloud.UniqueToInput.reserve(keyed.size());
+  auto keepAsUnique = [&](std::uint32_t i)
+  {
+    cloud.InputToUnique[i] = static_cast<std::int64_t>(cloud.Points.size());
+    cloud.Points.push_back(local(i));
+    cloud.UniqueToInput.push_back(i);
+  };
   std::vector<std::uint32_t> byPosition;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> group; // (input, its representative)
   for (std::size_t begin = 0; begin < keyed.size();)
@@ -153,9 +161,7 @@ PreparedCloud PrepareCloud(const double* xyz, std::size_t count, int threads)
     }
     if (end - begin == 1)
     {
-      cloud.InputToUnique[keyed[begin].second] = static_cast<std::int64_t>(cloud.Points.size());
-      cloud.Points.push_back(local(keyed[begin].second));
-      cloud.UniqueToInput.push_back(keyed[begin].second);
+      keepAsUnique(keyed[begin].second);
       begin = end;
       continue;
     }
@@ -179,9 +185,7 @@ PreparedCloud PrepareCloud(const double* xyz, std::size_t count, int threads)
     {
       if (first == i)
       {
-        cloud.InputToUnique[i] = static_cast<std::int64_t>(cloud.Points.size());
-        cloud.Points.push_back(local(i));
-        cloud.UniqueToInput.push_back(i);
+        keepAsUnique(i);
       }
       else
       {
