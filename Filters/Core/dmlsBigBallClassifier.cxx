@@ -103,34 +103,21 @@ std::vector<double> MeanNeighborDistances(const KdTree& tree,
   return spacing;
 }
 
-Classification ClassifyBigBalls(const std::vector<Vec3>& points,
-  const ClassifierParameters& parameters,
-  const ProgressCallback& progress)
+namespace
 {
-  parameters.Validate();
-  Classification result;
-  auto clock = std::chrono::steady_clock::now();
-  auto lap = [&clock]()
-  {
-    const auto now = std::chrono::steady_clock::now();
-    const double seconds = std::chrono::duration<double>(now - clock).count();
-    clock = now;
-    return seconds;
-  };
+/**
+ * The steps after the neighbour spacing: Delaunay, balls, labels and the
+ * per-point results, for either triangulation type (cgal::WithTriangulation).
+ */
+template<typename Triangulation>
+void ClassifyCells(const std::vector<Vec3>& points,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress,
+  const std::function<double()>& lap,
+  Triangulation& triangulation,
+  Classification& result)
+{
   const std::size_t n = points.size();
-  result.Labels.assign(n, PointLabel::SmallBallsOnly);
-  result.InsideDirection.assign(n, Vec3{ 0.0, 0.0, 0.0 });
-  result.MeanNeighborDistance = MeanNeighborDistances(
-    points, parameters.KNeighbors, parameters.Threads, SubRange(progress, 0.0, 0.15));
-  result.SpacingSeconds = lap();
-  if (n < 5 || AffineDimension(points) < 3)
-  {
-    result.Warnings.push_back("the points do not span 3D (fewer than 5 points, or all collinear or "
-                              "coplanar): no Delaunay balls were classified");
-    return result;
-  }
-
-  cgal::Delaunay triangulation;
   cgal::Triangulate(points, triangulation, parameters.Threads, SubRange(progress, 0.15, 0.55));
   Report(progress, 0.55);
   result.DelaunaySeconds = lap();
@@ -138,10 +125,10 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   {
     result.Warnings.push_back(
       "the Delaunay triangulation is not 3-dimensional: no balls were classified");
-    return result;
+    return;
   }
   std::vector<std::array<std::uint32_t, 4>> cellVertices;
-  const std::vector<cgal::Delaunay::Cell_handle> cells =
+  const std::vector<typename Triangulation::Cell_handle> cells =
     cgal::NumberFiniteCells(triangulation, parameters.Threads, &cellVertices);
   const std::size_t cellCount = cells.size();
   Report(progress, 0.6);
@@ -519,6 +506,40 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   }
   result.Valid = true;
   Report(progress, 1.0);
+}
+} // namespace
+
+Classification ClassifyBigBalls(const std::vector<Vec3>& points,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress)
+{
+  parameters.Validate();
+  Classification result;
+  auto clock = std::chrono::steady_clock::now();
+  auto lap = [&clock]()
+  {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - clock).count();
+    clock = now;
+    return seconds;
+  };
+  const std::size_t n = points.size();
+  result.Labels.assign(n, PointLabel::SmallBallsOnly);
+  result.InsideDirection.assign(n, Vec3{ 0.0, 0.0, 0.0 });
+  result.MeanNeighborDistance = MeanNeighborDistances(
+    points, parameters.KNeighbors, parameters.Threads, SubRange(progress, 0.0, 0.15));
+  result.SpacingSeconds = lap();
+  if (n < 5 || AffineDimension(points) < 3)
+  {
+    result.Warnings.push_back("the points do not span 3D (fewer than 5 points, or all collinear or "
+                              "coplanar): no Delaunay balls were classified");
+    return result;
+  }
+
+  cgal::WithTriangulation(n,
+    parameters.Threads,
+    [&](auto& triangulation)
+    { ClassifyCells(points, parameters, progress, lap, triangulation, result); });
   return result;
 }
 } // namespace dmls

@@ -420,6 +420,173 @@ void CoconeParameters::Validate() const
   }
 }
 
+namespace
+{
+/**
+ * Cocone candidate triangles of the sample: Delaunay, the unit pole vectors,
+ * and the facets whose dual Voronoi edge meets the cocone of each vertex, for either
+ * triangulation type (cgal::WithTriangulation). False when the Delaunay is
+ * not 3-dimensional.
+ */
+template<typename Triangulation>
+bool FindCoconeCandidates(const std::vector<Vec3>& samplePoints,
+  const CoconeParameters& parameters,
+  const ProgressCallback& progress,
+  Triangulation& triangulation,
+  std::vector<Vec3>& pole,
+  std::vector<std::array<std::uint32_t, 3>>& candidates)
+{
+  cgal::Triangulate(samplePoints, triangulation, parameters.Threads, SubRange(progress, 0.08, 0.4));
+  if (triangulation.dimension() < 3)
+  {
+    return false;
+  }
+  Report(progress, 0.4);
+  const std::vector<typename Triangulation::Cell_handle> cells =
+    cgal::NumberFiniteCells(triangulation, parameters.Threads);
+  std::vector<Vec3> centers(cells.size());
+  std::vector<std::uint8_t> usable(cells.size(), 0);
+  ParallelFor(
+    cells.size(),
+    parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        double radius;
+        usable[c] = cgal::RobustCircumcenter(cells[c], centers[c], radius) ? 1 : 0;
+      }
+    },
+    SubRange(progress, 0.4, 0.5));
+  Report(progress, 0.5);
+
+  // Pole vectors: towards the farthest Voronoi vertex, or along the mean outward
+  // normal of the incident hull facets when the Voronoi cell is unbounded.
+  pole.assign(samplePoints.size(), Vec3{ 0.0, 0.0, 0.0 });
+  // One sequential pass over the cells: CGAL's incident_cells marks cells while
+  // it walks, so it must not run on several threads at once.
+  std::vector<double> farthest(samplePoints.size(), -1.0);
+  std::vector<std::uint8_t> onHull(samplePoints.size(), 0);
+  std::vector<std::vector<std::pair<std::array<std::uint32_t, 3>, Vec3>>> hullNormals(
+    samplePoints.size());
+  for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end(); ++cell)
+  {
+    if (triangulation.is_infinite(cell))
+    {
+      const int infiniteIndex = cell->index(triangulation.infinite_vertex());
+      const auto finite = cell->neighbor(infiniteIndex);
+      const int facet = finite->index(cell);
+      const auto f = cgal::SortedFacet(finite, facet);
+      const Vec3 normal = cgal::FacetNormalAwayFrom(finite, facet);
+      for (const auto& v : f)
+      {
+        onHull[v->info()] = 1;
+        hullNormals[v->info()].push_back({ { f[0]->info(), f[1]->info(), f[2]->info() }, normal });
+      }
+    }
+  }
+  // Finite cells in their canonical order: a tie goes to the smaller cell number.
+  for (std::size_t c = 0; c < cells.size(); ++c)
+  {
+    if (!usable[c])
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t v = cells[c]->vertex(k)->info();
+      const double d2 = SquaredDistance(centers[c], samplePoints[v]);
+      if (d2 > farthest[v])
+      {
+        farthest[v] = d2;
+        pole[v] = centers[c] - samplePoints[v];
+      }
+    }
+  }
+  for (std::size_t v = 0; v < samplePoints.size(); ++v)
+  {
+    if (onHull[v])
+    {
+      // Summed in vertex-id order so the pole does not depend on CGAL's order.
+      auto& normals = hullNormals[v];
+      std::sort(normals.begin(),
+        normals.end(),
+        [](const auto& x, const auto& y) { return x.first < y.first; });
+      Vec3 sum{ 0.0, 0.0, 0.0 };
+      for (const auto& normal : normals)
+      {
+        sum = sum + normal.second;
+      }
+      pole[v] = sum;
+    }
+    pole[v] = Normalized(pole[v]);
+  }
+  Report(progress, 0.7);
+
+  // Candidate triangles: the dual Voronoi edge meets the cocone of every vertex.
+  const double sinTheta = std::sin(parameters.CoconeAngle * DegreesToRadians);
+  auto meetsCocone =
+    [&](std::uint32_t s, const Vec3& a, bool aIsDirection, const Vec3& b, bool bIsDirection)
+  {
+    const Vec3& v = pole[s];
+    if (Norm(v) == 0.0)
+    {
+      return false;
+    }
+    const Vec3 da = aIsDirection ? a : a - samplePoints[s];
+    const Vec3 db = bIsDirection ? b : b - samplePoints[s];
+    const double la = Norm(da), lb = Norm(db);
+    const double ca = la > 0.0 ? Dot(da, v) / la : 0.0;
+    const double cb = lb > 0.0 ? Dot(db, v) / lb : 0.0;
+    return std::min(ca, cb) <= sinTheta && std::max(ca, cb) >= -sinTheta;
+  };
+  const double facetCount =
+    static_cast<double>(std::max<std::size_t>(1, triangulation.number_of_finite_facets()));
+  std::size_t facetsSeen = 0;
+  for (auto facet = triangulation.finite_facets_begin(); facet != triangulation.finite_facets_end();
+       ++facet)
+  {
+    if ((++facetsSeen & 0x7fff) == 0)
+    {
+      Report(progress, 0.7 + 0.2 * facetsSeen / facetCount);
+    }
+    auto cell = facet->first;
+    int index = facet->second;
+    auto other = cell->neighbor(index);
+    if (triangulation.is_infinite(cell))
+    {
+      std::swap(cell, other);
+      index = cell->index(other);
+    }
+    const std::int64_t a = cell->info();
+    if (a < 0 || !usable[a])
+    {
+      continue;
+    }
+    const bool ray = triangulation.is_infinite(other);
+    if (!ray && !usable[other->info()])
+    {
+      continue;
+    }
+    const Vec3 end = ray ? cgal::FacetNormalAwayFrom(cell, index) : centers[other->info()];
+    std::array<std::uint32_t, 3> triangle;
+    bool keep = true;
+    for (int k = 0; k < 3 && keep; ++k)
+    {
+      const std::uint32_t s = cell->vertex((index + 1 + k) % 4)->info();
+      triangle[k] = s;
+      keep = meetsCocone(s, centers[a], false, end, ray);
+    }
+    if (keep)
+    {
+      candidates.push_back(triangle);
+    }
+  }
+  Report(progress, 0.9);
+  return true;
+}
+} // namespace
+
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>& sample,
   const CoconeParameters& parameters,
@@ -532,156 +699,21 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");
     return surface;
   }
-  cgal::Delaunay triangulation;
-  cgal::Triangulate(samplePoints, triangulation, parameters.Threads, SubRange(progress, 0.08, 0.4));
-  if (triangulation.dimension() < 3)
+  std::vector<Vec3> pole;
+  std::vector<std::array<std::uint32_t, 3>> candidates;
+  bool spans3D = false;
+  cgal::WithTriangulation(samplePoints.size(),
+    parameters.Threads,
+    [&](auto& triangulation)
+    {
+      spans3D =
+        FindCoconeCandidates(samplePoints, parameters, progress, triangulation, pole, candidates);
+    });
+  if (!spans3D)
   {
     surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");
     return surface;
   }
-  Report(progress, 0.4);
-  const std::vector<cgal::Delaunay::Cell_handle> cells =
-    cgal::NumberFiniteCells(triangulation, parameters.Threads);
-  std::vector<Vec3> centers(cells.size());
-  std::vector<std::uint8_t> usable(cells.size(), 0);
-  ParallelFor(
-    cells.size(),
-    parameters.Threads,
-    [&](std::size_t begin, std::size_t end)
-    {
-      for (std::size_t c = begin; c < end; ++c)
-      {
-        double radius;
-        usable[c] = cgal::RobustCircumcenter(cells[c], centers[c], radius) ? 1 : 0;
-      }
-    },
-    SubRange(progress, 0.4, 0.5));
-  Report(progress, 0.5);
-
-  // Pole vectors: towards the farthest Voronoi vertex, or along the mean outward
-  // normal of the incident hull facets when the Voronoi cell is unbounded.
-  std::vector<Vec3> pole(samplePoints.size(), Vec3{ 0.0, 0.0, 0.0 });
-  // One sequential pass over the cells: CGAL's incident_cells marks cells while
-  // it walks, so it must not run on several threads at once.
-  std::vector<double> farthest(samplePoints.size(), -1.0);
-  std::vector<std::uint8_t> onHull(samplePoints.size(), 0);
-  std::vector<std::vector<std::pair<std::array<std::uint32_t, 3>, Vec3>>> hullNormals(
-    samplePoints.size());
-  for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end(); ++cell)
-  {
-    if (triangulation.is_infinite(cell))
-    {
-      const int infiniteIndex = cell->index(triangulation.infinite_vertex());
-      const auto finite = cell->neighbor(infiniteIndex);
-      const int facet = finite->index(cell);
-      const auto f = cgal::SortedFacet(finite, facet);
-      const Vec3 normal = cgal::FacetNormalAwayFrom(finite, facet);
-      for (const auto& v : f)
-      {
-        onHull[v->info()] = 1;
-        hullNormals[v->info()].push_back({ { f[0]->info(), f[1]->info(), f[2]->info() }, normal });
-      }
-    }
-  }
-  // Finite cells in their canonical order: a tie goes to the smaller cell number.
-  for (std::size_t c = 0; c < cells.size(); ++c)
-  {
-    if (!usable[c])
-    {
-      continue;
-    }
-    for (int k = 0; k < 4; ++k)
-    {
-      const std::uint32_t v = cells[c]->vertex(k)->info();
-      const double d2 = SquaredDistance(centers[c], samplePoints[v]);
-      if (d2 > farthest[v])
-      {
-        farthest[v] = d2;
-        pole[v] = centers[c] - samplePoints[v];
-      }
-    }
-  }
-  for (std::size_t v = 0; v < samplePoints.size(); ++v)
-  {
-    if (onHull[v])
-    {
-      // Summed in vertex-id order so the pole does not depend on CGAL's order.
-      auto& normals = hullNormals[v];
-      std::sort(normals.begin(),
-        normals.end(),
-        [](const auto& x, const auto& y) { return x.first < y.first; });
-      Vec3 sum{ 0.0, 0.0, 0.0 };
-      for (const auto& normal : normals)
-      {
-        sum = sum + normal.second;
-      }
-      pole[v] = sum;
-    }
-    pole[v] = Normalized(pole[v]);
-  }
-  Report(progress, 0.7);
-
-  // Candidate triangles: the dual Voronoi edge meets the cocone of every vertex.
-  const double sinTheta = std::sin(parameters.CoconeAngle * DegreesToRadians);
-  auto meetsCocone =
-    [&](std::uint32_t s, const Vec3& a, bool aIsDirection, const Vec3& b, bool bIsDirection)
-  {
-    const Vec3& v = pole[s];
-    if (Norm(v) == 0.0)
-    {
-      return false;
-    }
-    const Vec3 da = aIsDirection ? a : a - samplePoints[s];
-    const Vec3 db = bIsDirection ? b : b - samplePoints[s];
-    const double la = Norm(da), lb = Norm(db);
-    const double ca = la > 0.0 ? Dot(da, v) / la : 0.0;
-    const double cb = lb > 0.0 ? Dot(db, v) / lb : 0.0;
-    return std::min(ca, cb) <= sinTheta && std::max(ca, cb) >= -sinTheta;
-  };
-  std::vector<std::array<std::uint32_t, 3>> candidates;
-  const double facetCount =
-    static_cast<double>(std::max<std::size_t>(1, triangulation.number_of_finite_facets()));
-  std::size_t facetsSeen = 0;
-  for (auto facet = triangulation.finite_facets_begin(); facet != triangulation.finite_facets_end();
-       ++facet)
-  {
-    if ((++facetsSeen & 0x7fff) == 0)
-    {
-      Report(progress, 0.7 + 0.2 * facetsSeen / facetCount);
-    }
-    auto cell = facet->first;
-    int index = facet->second;
-    auto other = cell->neighbor(index);
-    if (triangulation.is_infinite(cell))
-    {
-      std::swap(cell, other);
-      index = cell->index(other);
-    }
-    const std::int64_t a = cell->info();
-    if (a < 0 || !usable[a])
-    {
-      continue;
-    }
-    const bool ray = triangulation.is_infinite(other);
-    if (!ray && !usable[other->info()])
-    {
-      continue;
-    }
-    const Vec3 end = ray ? cgal::FacetNormalAwayFrom(cell, index) : centers[other->info()];
-    std::array<std::uint32_t, 3> triangle;
-    bool keep = true;
-    for (int k = 0; k < 3 && keep; ++k)
-    {
-      const std::uint32_t s = cell->vertex((index + 1 + k) % 4)->info();
-      triangle[k] = s;
-      keep = meetsCocone(s, centers[a], false, end, ray);
-    }
-    if (keep)
-    {
-      candidates.push_back(triangle);
-    }
-  }
-  Report(progress, 0.9);
 
   if (parameters.MaximumEdgeFactor > 0.0 && !candidates.empty())
   {

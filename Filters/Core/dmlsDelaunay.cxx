@@ -15,14 +15,16 @@
 #endif
 
 #include <algorithm>
+#include <type_traits>
 #include <utility>
 
 namespace dmls
 {
 namespace cgal
 {
+template<typename Triangulation>
 void Triangulate(const std::vector<Vec3>& points,
-  Delaunay& triangulation,
+  Triangulation& triangulation,
   int threads,
   const ProgressCallback& progress)
 {
@@ -45,24 +47,22 @@ void Triangulate(const std::vector<Vec3>& points,
   const std::vector<Point>& sorted = cgalPoints;
   CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(sorted)));
 #ifdef CGAL_LINKED_WITH_TBB
-  const int threadCount = ResolveThreadCount(threads);
-  constexpr std::size_t parallelFrom = 20000;
-  if (threadCount > 1 && points.size() >= parallelFrom)
+  if constexpr (std::is_same_v<Triangulation, ParallelDelaunay>)
   {
     CGAL::Bbox_3 box = cgalPoints.front().bbox();
     for (const Point& p : cgalPoints)
     {
       box += p.bbox();
     }
-    Delaunay::Lock_data_structure locks(box, 50);
+    typename Triangulation::Lock_data_structure locks(box, 50);
     // The grid lives only here: detach it however the insertion ends.
     struct Detach
     {
-      Delaunay& Triangulation;
-      ~Detach() { this->Triangulation.set_lock_data_structure(nullptr); }
+      Triangulation& Target;
+      ~Detach() { this->Target.set_lock_data_structure(nullptr); }
     } detach{ triangulation };
     triangulation.set_lock_data_structure(&locks);
-    tbb::task_arena arena(threadCount);
+    tbb::task_arena arena(ResolveThreadCount(threads));
     // Chunks of the spatial order (rounds of growing size over the whole
     // box), each inserted by CGAL's parallel range insertion: progress and
     // abort between chunks.
@@ -84,13 +84,13 @@ void Triangulate(const std::vector<Vec3>& points,
     }
     return;
   }
-#else
-  (void)threads;
 #endif
-  Delaunay::Cell_handle hint;
+  (void)threads;
+  typename Triangulation::Cell_handle hint;
   for (std::size_t k = 0; k < order.size(); ++k)
   {
-    const Delaunay::Vertex_handle v = triangulation.insert(cgalPoints[order[k]], hint);
+    const typename Triangulation::Vertex_handle v =
+      triangulation.insert(cgalPoints[order[k]], hint);
     v->info() = static_cast<std::uint32_t>(order[k]);
     hint = v->cell();
     if ((k & 0x1fff) == 0x1fff && progress && !progress(static_cast<double>(k) / order.size()))
@@ -100,14 +100,15 @@ void Triangulate(const std::vector<Vec3>& points,
   }
 }
 
-std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation,
+template<typename Triangulation>
+std::vector<typename Triangulation::Cell_handle> NumberFiniteCells(Triangulation& triangulation,
   int threads,
   std::vector<std::array<std::uint32_t, 4>>* sortedVertices)
 {
   // CGAL's spatial sort shuffles with a process-wide random state, so the cell
   // order of two identical runs can differ; ordering by sorted vertex ids makes
   // every per-cell output reproducible.
-  std::vector<Delaunay::Cell_handle> finite;
+  std::vector<typename Triangulation::Cell_handle> finite;
   finite.reserve(triangulation.number_of_finite_cells());
   for (auto cell = triangulation.all_cells_begin(); cell != triangulation.all_cells_end(); ++cell)
   {
@@ -160,7 +161,7 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation,
       order[fill[keys[c][0]]++] = static_cast<std::uint32_t>(c);
     }
   }
-  std::vector<Delaunay::Cell_handle> cells(count);
+  std::vector<typename Triangulation::Cell_handle> cells(count);
   if (sortedVertices)
   {
     sortedVertices->resize(count);
@@ -187,43 +188,6 @@ std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation,
     },
     {});
   return cells;
-}
-
-std::array<Delaunay::Vertex_handle, 3> SortedFacet(const Delaunay::Cell_handle& cell, int i)
-{
-  std::array<Delaunay::Vertex_handle, 3> f{
-    cell->vertex((i + 1) % 4), cell->vertex((i + 2) % 4), cell->vertex((i + 3) % 4)
-  };
-  std::sort(f.begin(), f.end(), [](const auto& x, const auto& y) { return x->info() < y->info(); });
-  return f;
-}
-
-Vec3 FacetNormalAwayFrom(const Delaunay::Cell_handle& cell, int i)
-{
-  const auto f = SortedFacet(cell, i);
-  const Vec3 a = ToVec(f[0]->point()), b = ToVec(f[1]->point()), c = ToVec(f[2]->point());
-  Vec3 n = Cross(b - a, c - a);
-  const double length = Norm(n);
-  if (!(length > 0.0))
-  {
-    return { 0.0, 0.0, 0.0 };
-  }
-  n = (1.0 / length) * n;
-  return Dot(n, ToVec(cell->vertex(i)->point()) - a) > 0.0 ? -1.0 * n : n;
-}
-
-bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double& radius)
-{
-  // Vertices in index order: the same cell gives bit-identical centres whatever
-  // the order CGAL stores its vertices in (which depends on insertion order).
-  std::array<Delaunay::Vertex_handle, 4> sorted{
-    cell->vertex(0), cell->vertex(1), cell->vertex(2), cell->vertex(3)
-  };
-  std::sort(sorted.begin(),
-    sorted.end(),
-    [](const auto& x, const auto& y) { return x->info() < y->info(); });
-  return RobustCircumcenter(
-    sorted[0]->point(), sorted[1]->point(), sorted[2]->point(), sorted[3]->point(), center, radius);
 }
 
 bool RobustCircumcenter(const Point& a,
@@ -260,5 +224,21 @@ bool RobustCircumcenter(const Point& a,
   return std::isfinite(center[0]) && std::isfinite(center[1]) && std::isfinite(center[2]) &&
     std::isfinite(radius);
 }
+template void Triangulate(const std::vector<Vec3>&,
+  SequentialDelaunay&,
+  int,
+  const ProgressCallback&);
+template std::vector<SequentialDelaunay::Cell_handle> NumberFiniteCells(SequentialDelaunay&,
+  int,
+  std::vector<std::array<std::uint32_t, 4>>*);
+#ifdef CGAL_LINKED_WITH_TBB
+template void Triangulate(const std::vector<Vec3>&,
+  ParallelDelaunay&,
+  int,
+  const ProgressCallback&);
+template std::vector<ParallelDelaunay::Cell_handle> NumberFiniteCells(ParallelDelaunay&,
+  int,
+  std::vector<std::array<std::uint32_t, 4>>*);
+#endif
 } // namespace cgal
 } // namespace dmls

@@ -7,6 +7,7 @@
 #ifndef dmlsDelaunay_h
 #define dmlsDelaunay_h
 
+#include "dmlsParallel.h"
 #include "dmlsTypes.h"
 
 #include <CGAL/Delaunay_triangulation_3.h>
@@ -14,8 +15,11 @@
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
 
+#include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace dmls
@@ -25,29 +29,59 @@ namespace cgal
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using VertexBase = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Kernel>;
 using CellBase = CGAL::Triangulation_cell_base_with_info_3<std::int64_t, Kernel>;
+using SequentialDelaunay = CGAL::Delaunay_triangulation_3<Kernel,
+  CGAL::Triangulation_data_structure_3<VertexBase, CellBase>>;
 #ifdef CGAL_LINKED_WITH_TBB
-// Both cores insert points (CGAL's lock grid); the triangulation is unique, and
-// every use of it below is independent of CGAL's storage order, so the result
-// does not depend on the thread count.
-using DataStructure =
-  CGAL::Triangulation_data_structure_3<VertexBase, CellBase, CGAL::Parallel_tag>;
-using Delaunay = CGAL::Delaunay_triangulation_3<Kernel,
-  DataStructure,
+// Several threads insert points (CGAL's lock grid). The triangulation is the
+// same either way (CGAL perturbs degenerate cases symbolically), and every use
+// of it below is independent of CGAL's storage order, so the result does not
+// depend on the thread count.
+using ParallelDelaunay = CGAL::Delaunay_triangulation_3<Kernel,
+  CGAL::Triangulation_data_structure_3<VertexBase, CellBase, CGAL::Parallel_tag>,
   CGAL::Default,
   CGAL::Spatial_lock_grid_3<CGAL::Tag_priority_blocking>>;
-#else
-using DataStructure = CGAL::Triangulation_data_structure_3<VertexBase, CellBase>;
-using Delaunay = CGAL::Delaunay_triangulation_3<Kernel, DataStructure>;
 #endif
 using Point = Kernel::Point_3;
 
 /**
- * Triangulate `points` (vertex info = point index) on `threads` threads (0 =
- * all), reporting progress in [0,1] every few thousand insertions (after each
- * eighth in parallel); throws AbortedError when asked to stop.
+ * From this many points on, the parallel insertion beats one thread on two
+ * cores (dragon at σ = 0.5 %: 400K 1.8 s against 1.55 s alone, 1M 4.1-4.5 s
+ * against 4.9-5.3 s); below it the concurrent containers' overhead costs more
+ * than the second core brings.
  */
+constexpr std::size_t ParallelInsertionFrom = 600000;
+
+/**
+ * Call body(triangulation) on an empty triangulation of the type that inserts
+ * `count` points fastest on `threads` threads (0 = all).
+ */
+template<typename Body>
+void WithTriangulation(std::size_t count, int threads, Body&& body)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if (count >= ParallelInsertionFrom && ResolveThreadCount(threads) > 1)
+  {
+    ParallelDelaunay triangulation;
+    body(triangulation);
+    return;
+  }
+#else
+  (void)count;
+  (void)threads;
+#endif
+  SequentialDelaunay triangulation;
+  body(triangulation);
+}
+
+/**
+ * Triangulate `points` (vertex info = point index), in parallel when the
+ * triangulation is a ParallelDelaunay, reporting progress in [0,1] every few
+ * thousand insertions (after each sixteenth in parallel); throws AbortedError
+ * when asked to stop.
+ */
+template<typename Triangulation>
 void Triangulate(const std::vector<Vec3>& points,
-  Delaunay& triangulation,
+  Triangulation& triangulation,
   int threads,
   const ProgressCallback& progress = {});
 
@@ -56,17 +90,16 @@ void Triangulate(const std::vector<Vec3>& points,
  * `threads` threads; returns their handles and, when asked, each one's vertex
  * ids in increasing order (reading them from the cells again costs as much).
  */
-std::vector<Delaunay::Cell_handle> NumberFiniteCells(Delaunay& triangulation,
+template<typename Triangulation>
+std::vector<typename Triangulation::Cell_handle> NumberFiniteCells(Triangulation& triangulation,
   int threads,
   std::vector<std::array<std::uint32_t, 4>>* sortedVertices = nullptr);
 
 /**
- * Circumcentre of a finite cell, recomputed with exact arithmetic when the cell
- * is nearly flat. Returns false when no usable centre exists.
+ * Circumcentre of a finite cell from its four points, given in increasing
+ * vertex-id order, recomputed with exact arithmetic when the cell is nearly
+ * flat. Returns false when no usable centre exists.
  */
-bool RobustCircumcenter(const Delaunay::Cell_handle& cell, Vec3& center, double& radius);
-
-/** The same from the cell's four points, given in increasing vertex-id order. */
 bool RobustCircumcenter(const Point& a,
   const Point& b,
   const Point& c,
@@ -74,15 +107,52 @@ bool RobustCircumcenter(const Point& a,
   Vec3& center,
   double& radius);
 
-/** The vertices of the facet of `cell` opposite vertex i, in index order. */
-std::array<Delaunay::Vertex_handle, 3> SortedFacet(const Delaunay::Cell_handle& cell, int i);
+/** The same for a cell of either triangulation. */
+template<typename CellHandle>
+bool RobustCircumcenter(const CellHandle& cell, Vec3& center, double& radius)
+{
+  // Vertices in index order: the same cell gives bit-identical centres whatever
+  // the order CGAL stores its vertices in (which depends on insertion order).
+  std::array<std::decay_t<decltype(cell->vertex(0))>, 4> sorted{
+    cell->vertex(0), cell->vertex(1), cell->vertex(2), cell->vertex(3)
+  };
+  std::sort(sorted.begin(),
+    sorted.end(),
+    [](const auto& x, const auto& y) { return x->info() < y->info(); });
+  return RobustCircumcenter(
+    sorted[0]->point(), sorted[1]->point(), sorted[2]->point(), sorted[3]->point(), center, radius);
+}
 
-/** Unit normal of the facet of `cell` opposite vertex i, pointing away from that vertex. */
-Vec3 FacetNormalAwayFrom(const Delaunay::Cell_handle& cell, int i);
+/** The vertices of the facet of `cell` opposite vertex i, in index order. */
+template<typename CellHandle>
+auto SortedFacet(const CellHandle& cell, int i)
+{
+  std::array<std::decay_t<decltype(cell->vertex(0))>, 3> f{
+    cell->vertex((i + 1) % 4), cell->vertex((i + 2) % 4), cell->vertex((i + 3) % 4)
+  };
+  std::sort(f.begin(), f.end(), [](const auto& x, const auto& y) { return x->info() < y->info(); });
+  return f;
+}
 
 inline Vec3 ToVec(const Point& p)
 {
   return { p.x(), p.y(), p.z() };
+}
+
+/** Unit normal of the facet of `cell` opposite vertex i, pointing away from that vertex. */
+template<typename CellHandle>
+Vec3 FacetNormalAwayFrom(const CellHandle& cell, int i)
+{
+  const auto f = SortedFacet(cell, i);
+  const Vec3 a = ToVec(f[0]->point()), b = ToVec(f[1]->point()), c = ToVec(f[2]->point());
+  Vec3 n = Cross(b - a, c - a);
+  const double length = Norm(n);
+  if (!(length > 0.0))
+  {
+    return { 0.0, 0.0, 0.0 };
+  }
+  n = (1.0 / length) * n;
+  return Dot(n, ToVec(cell->vertex(i)->point()) - a) > 0.0 ? -1.0 * n : n;
 }
 
 inline Point ToPoint(const Vec3& v)

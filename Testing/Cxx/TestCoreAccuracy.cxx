@@ -345,17 +345,16 @@ int main(int argc, char* argv[])
       1);
   }
   {
-    // From 20,000 points on, the Delaunay insertion runs on several threads
-    // (with TBB): the output must still not depend on the thread count.
+    // A larger cloud, with every parallel stage split into many chunks: the
+    // output must still not depend on the thread count. (The parallel
+    // Delaunay insertion, used from cgal::ParallelInsertionFrom points on, is
+    // compared with the sequential one in core.search.)
     const dmlsbench::GroundTruth truth(folder + "/bunny00.off");
     dmlsbench::CaseSpec spec = Spec(30000, 0.005, 5);
     spec.UniformOutliers = 0.02;
     const dmlsbench::NoisyCase large = truth.Make(spec);
     const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, large);
-    Check(sameForThreads,
-      "bunny00 30K: 1 and 2 threads (parallel Delaunay insertion) give identical output",
-      sameForThreads,
-      1);
+    Check(sameForThreads, "bunny00 30K: 1 and 2 threads give identical output", sameForThreads, 1);
     // Measured: 0.38 with 2 % uniform outliers.
     Check(m.Ratio <= 0.5, "bunny00 30K with outliers: RMS ratio", m.Ratio, 0.5);
   }

@@ -2,12 +2,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The search and ordering primitives every stage relies on, against brute
 // force: kd-tree range and k-nearest queries, the kd-tree's parallel build,
-// the parallel sort, and the Z-order numbering of the prepared cloud.
+// the parallel sort, the Z-order numbering of the prepared cloud, and the
+// parallel Delaunay insertion against the sequential one.
+#include "dmlsDelaunay.h"
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <limits>
@@ -215,6 +219,43 @@ void TestParallelBuild(std::mt19937_64& random)
 }
 } // namespace
 
+/** The canonical cells of the Delaunay of `points` in a triangulation of type T. */
+template<typename Triangulation>
+std::vector<std::array<std::uint32_t, 4>> CanonicalCells(const std::vector<dmls::Vec3>& points,
+  int threads)
+{
+  Triangulation triangulation;
+  dmls::cgal::Triangulate(points, triangulation, threads);
+  std::vector<std::array<std::uint32_t, 4>> cells;
+  dmls::cgal::NumberFiniteCells(triangulation, threads, &cells);
+  return cells;
+}
+
+void TestTriangulations(std::mt19937_64& random)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  // Random points, and a regular grid whose cubes are cospherical: CGAL's
+  // symbolic perturbation must give the parallel insertion the same cells.
+  std::vector<dmls::Vec3> grid;
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j < 30; ++j)
+      for (int k = 0; k < 30; ++k)
+        grid.push_back({ 0.1 * i, 0.1 * j, 0.1 * k });
+  const std::vector<dmls::Vec3> scattered = RandomPoints(30000, random);
+  const std::vector<dmls::Vec3>* const clouds[] = { &scattered, &grid };
+  for (const std::vector<dmls::Vec3>* points : clouds)
+  {
+    const auto sequential = CanonicalCells<dmls::cgal::SequentialDelaunay>(*points, 1);
+    const auto parallel = CanonicalCells<dmls::cgal::ParallelDelaunay>(*points, 2);
+    Expect(!sequential.empty() && sequential == parallel,
+      std::string("parallel Delaunay insertion gives the sequential cells (") +
+        (points == &grid ? "27K grid" : "30K random") + ")");
+  }
+#else
+  (void)random;
+#endif
+}
+
 int main()
 {
   std::mt19937_64 random(20261217);
@@ -222,5 +263,6 @@ int main()
   TestParallelBuild(random);
   TestParallelSort(random);
   TestZOrder(random);
+  TestTriangulations(random);
   return failures == 0 ? 0 : 1;
 }
