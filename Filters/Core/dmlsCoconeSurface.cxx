@@ -702,7 +702,12 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   std::vector<Vec3> pole;
   std::vector<std::array<std::uint32_t, 3>> candidates;
   bool spans3D = false;
-  cgal::WithTriangulation(samplePoints.size(),
+  // The triangulation type of the classification of the whole cloud, not the
+  // one the sample's size alone would pick: glibc and TBB's allocator do not
+  // share freed memory, and at 1M a sequential triangulation of the 80K
+  // sample after the parallel one of the million points left 90 MB more
+  // resident (1.25 against 1.16 GB at the peak).
+  cgal::WithTriangulation(points.size(),
     parameters.Threads,
     [&](auto& triangulation)
     {
