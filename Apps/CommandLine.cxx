@@ -655,7 +655,8 @@ const std::vector<Group>& Groups()
         { "--threads",
           nullptr,
           "N",
-          "threads for the per-point stages and the Delaunay insertion, 0 uses every core",
+          "threads for the per-point stages and (from 600,000 points) the Delaunay "
+          "insertion, 0 uses every core",
           "NumberOfThreads",
           [](Filter* f) { return std::to_string(f->GetNumberOfThreads()); },
           [](const std::string& o, const std::string& v, Filter* f, Settings&)

@@ -468,8 +468,8 @@ public:
 
   ///@{
   /**
-   * Threads for the per-point stages and (with TBB) the Delaunay insertion;
-   * 0 (default) uses every core.
+   * Threads for the per-point stages and (with TBB, from 600,000 points) the
+   * Delaunay insertion; 0 (default) uses every core.
    */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);

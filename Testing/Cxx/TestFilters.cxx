@@ -332,9 +332,9 @@ int main()
       "the final surface lies within 0.7 sigma of the sphere");
   }
 
-  // The final surface does not depend on the thread count or the run: from
-  // 20,000 points on, the Delaunay insertion runs in parallel and its cell
-  // order varies, which the hole closing must not see.
+  // The final surface does not depend on the thread count or the run: the
+  // Delaunay's cell order varies from run to run (CGAL's spatial sort shuffles
+  // with a process-wide random state), which the hole closing must not see.
   {
     vtkNew<vtkPolyData> large = NoisySphere(24000, sigma, 0, 13);
     auto finalSurface = [&](int threads)
