@@ -219,7 +219,7 @@ void TestParallelBuild(std::mt19937_64& random)
 }
 } // namespace
 
-/** The canonical cells of the Delaunay of `points` in a triangulation of type T. */
+/** The canonical cells of the Delaunay of `points`, built in a `Triangulation`. */
 template<typename Triangulation>
 std::vector<std::array<std::uint32_t, 4>> CanonicalCells(const std::vector<dmls::Vec3>& points,
   int threads)
