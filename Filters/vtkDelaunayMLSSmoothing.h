@@ -469,7 +469,9 @@ public:
   ///@{
   /**
    * Threads for the per-point stages and (with TBB, from 600,000 points) the
-   * Delaunay insertion; 0 (default) uses every core.
+   * Delaunay insertion; 0 (default) uses every core. Below 600,000 points the
+   * insertion runs on one thread while the neighbour spacing and the noise
+   * estimate run on a second. The result does not depend on it.
    */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);

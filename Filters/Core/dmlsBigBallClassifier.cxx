@@ -11,6 +11,7 @@
 #include <chrono>
 #include <deque>
 #include <functional>
+#include <future>
 #include <queue>
 #include <sstream>
 
@@ -114,6 +115,7 @@ void ClassifyCells(const std::vector<Vec3>& points,
   const ClassifierParameters& parameters,
   const ProgressCallback& progress,
   const std::function<double()>& lap,
+  std::future<std::vector<double>>& spacingAhead,
   Triangulation& triangulation,
   Classification& result)
 {
@@ -121,6 +123,11 @@ void ClassifyCells(const std::vector<Vec3>& points,
   cgal::Triangulate(points, triangulation, parameters.Threads, SubRange(progress, 0.15, 0.55));
   Report(progress, 0.55);
   result.DelaunaySeconds = lap();
+  if (spacingAhead.valid())
+  {
+    result.MeanNeighborDistance = spacingAhead.get();
+    result.SpacingSeconds = lap(); // the wait for it
+  }
   if (triangulation.dimension() < 3)
   {
     result.Warnings.push_back(
@@ -526,10 +533,24 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   const std::size_t n = points.size();
   result.Labels.assign(n, PointLabel::SmallBallsOnly);
   result.InsideDirection.assign(n, Vec3{ 0.0, 0.0, 0.0 });
-  result.MeanNeighborDistance = MeanNeighborDistances(
-    points, parameters.KNeighbors, parameters.Threads, SubRange(progress, 0.0, 0.15));
-  result.SpacingSeconds = lap();
-  if (n < 5 || AffineDimension(points) < 3)
+  const bool spansSpace = n >= 5 && AffineDimension(points) >= 3;
+  // One thread inserts the points below the parallel insertion's size; the
+  // spacing, not needed before the cells, takes another meanwhile.
+  std::future<std::vector<double>> spacingAhead;
+  if (spansSpace && !cgal::InsertsInParallel(n, parameters.Threads) &&
+    ResolveThreadCount(parameters.Threads) > 1)
+  {
+    spacingAhead = std::async(std::launch::async,
+      [&points, &parameters]()
+      { return MeanNeighborDistances(points, parameters.KNeighbors, 1, ProgressCallback()); });
+  }
+  else
+  {
+    result.MeanNeighborDistance = MeanNeighborDistances(
+      points, parameters.KNeighbors, parameters.Threads, SubRange(progress, 0.0, 0.15));
+    result.SpacingSeconds = lap();
+  }
+  if (!spansSpace)
   {
     result.Warnings.push_back("the points do not span 3D (fewer than 5 points, or all collinear or "
                               "coplanar): no Delaunay balls were classified");
@@ -539,7 +560,7 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   cgal::WithTriangulation(n,
     parameters.Threads,
     [&](auto& triangulation)
-    { ClassifyCells(points, parameters, progress, lap, triangulation, result); });
+    { ClassifyCells(points, parameters, progress, lap, spacingAhead, triangulation, result); });
   return result;
 }
 } // namespace dmls

@@ -52,6 +52,21 @@ using Point = Kernel::Point_3;
 constexpr std::size_t ParallelInsertionFrom = 600000;
 
 /**
+ * Whether WithTriangulation inserts `count` points on several threads; when it
+ * does not, the other cores are free for work that can run beside it.
+ */
+inline bool InsertsInParallel(std::size_t count, int threads)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return count >= ParallelInsertionFrom && ResolveThreadCount(threads) > 1;
+#else
+  (void)count;
+  (void)threads;
+  return false;
+#endif
+}
+
+/**
  * Call body(triangulation) on an empty triangulation of the type that inserts
  * `count` points fastest on `threads` threads (0 = all).
  */
@@ -59,7 +74,7 @@ template<typename Body>
 void WithTriangulation(std::size_t count, int threads, Body&& body)
 {
 #ifdef CGAL_LINKED_WITH_TBB
-  if (count >= ParallelInsertionFrom && ResolveThreadCount(threads) > 1)
+  if (InsertsInParallel(count, threads))
   {
     ParallelDelaunay triangulation;
     body(triangulation);

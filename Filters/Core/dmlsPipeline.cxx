@@ -2,7 +2,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dmlsPipeline.h"
 
+#include "dmlsDelaunay.h"
+
 #include <chrono>
+#include <future>
 
 namespace dmls
 {
@@ -84,6 +87,16 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   }
   const std::vector<Vec3>& points = result.Cloud.Points;
 
+  // Below the parallel insertion's size the classification triangulates on one
+  // thread: the noise estimate, which needs only the points, runs beside it.
+  const bool needNoise = parameters.Cocone.SparseLayerFactor > 0.0 &&
+    parameters.Cocone.NoiseWidth == 0.0 && parameters.Mls.KnownNoise.Noise == 0.0;
+  std::future<NoiseEstimate> noiseAhead;
+  if (needNoise && !cgal::InsertsInParallel(points.size(), parameters.Classifier.Threads) &&
+    ResolveThreadCount(parameters.Classifier.Threads) > 1)
+  {
+    noiseAhead = std::async(std::launch::async, [&points]() { return EstimateNoise(points, 1); });
+  }
   auto start = std::chrono::steady_clock::now();
   result.Balls = ClassifyBigBalls(points, parameters.Classifier, SubRange(progress, 0.0, 0.45));
   result.Times.ClassificationSeconds = SecondsSince(start);
@@ -102,7 +115,7 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   {
     if (mls.KnownNoise.Noise == 0.0)
     {
-      mls.KnownNoise = EstimateNoise(points, mls.Threads);
+      mls.KnownNoise = noiseAhead.valid() ? noiseAhead.get() : EstimateNoise(points, mls.Threads);
     }
     cocone.NoiseWidth = mls.KnownNoise.Noise;
   }
