@@ -307,10 +307,14 @@ void ClassifyCells(const std::vector<Vec3>& points,
     }
     // (cell, point) for each point's polar pair, by cell and then point: far
     // fewer entries than cells, so sorted pairs cost less than a table per cell.
+    // Only sample-like points have two sides: an outlier in open space has
+    // outer balls all around it, and its "pair" would call half of them inner
+    // and turn the whole labelling inside out (6 of 15 grid cases with 2 %
+    // uniform outliers oriented their normals inward).
     std::vector<std::pair<std::size_t, std::uint32_t>> poleOf;
     for (std::uint32_t v = 0; v < n; ++v)
     {
-      if (secondPole[v] >= 0)
+      if (secondPole[v] >= 0 && lambda[v] <= sparseSpacing)
       {
         poleOf.emplace_back(static_cast<std::size_t>(firstPole[v]), v);
         poleOf.emplace_back(static_cast<std::size_t>(secondPole[v]), v);

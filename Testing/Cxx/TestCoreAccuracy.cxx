@@ -220,6 +220,25 @@ int main(int argc, char* argv[])
     return 2;
   }
   const std::string folder = argv[1];
+  // Outliers in open space, each taken for a sample with two sides, once
+  // turned the side labelling inside out. Measured (15K, 2 % uniform outliers),
+  // share of the normals pointing inward at sigma 0.25 % / 1 %: elephant
+  // 0.2 % / 14 % (1.0 % / 82 % before), armadillo 1.0 % / 6.0 % (97 % / 92 %).
+  for (const std::string model : { "elephant", "armadillo" })
+  {
+    const dmlsbench::GroundTruth truth(folder + "/" + model + ".off");
+    for (const auto& [noise, limit] : { std::pair(0.0025, 0.03), std::pair(0.01, 0.2) })
+    {
+      dmlsbench::CaseSpec spec = Spec(15000, noise, 3);
+      spec.UniformOutliers = 0.02;
+      const Measure o = RunDelaunayMLS(truth, truth.Make(spec), Parameters(0));
+      Check(o.Inward <= limit,
+        model + (noise < 0.005 ? ", sigma 0.25 %" : ", sigma 1 %") +
+          ": uniform outliers, normals inward",
+        o.Inward,
+        limit);
+    }
+  }
   for (const std::string model : { "triceratops", "bunny00" })
   {
     const dmlsbench::GroundTruth truth(folder + "/" + model + ".off");
@@ -262,6 +281,8 @@ int main(int argc, char* argv[])
       0.4);
     Check(
       o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
+    // Measured: 3.7 % / 0.7 % (4.3 % / 1.2 % before the polar pairs skipped outliers).
+    Check(o.Inward <= 0.05, model + ": 2 % uniform outliers, normals inward", o.Inward, 0.05);
     // The same without the move test: the outliers it drops lie past 4 noise
     // widths of the fitted surface, where samples do not.
     const Measure u =
