@@ -614,6 +614,16 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
             f->SetMaximumMoveNoiseWidths(x);
           } },
+        { "--over-surface-votes",
+          nullptr,
+          "N",
+          "drop, as an outlier, a kept point lying more than the move limit outside the oriented "
+          "tangent planes of N of its 16 nearest surface vertices (a group floating over the "
+          "surface); 0 = off",
+          "OverSurfaceVotes",
+          [](Filter* f) { return std::to_string(f->GetOverSurfaceVotes()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetOverSurfaceVotes(Integer(o, v, 0, 16)); } },
         { "--maximum-residual-noise-widths",
           nullptr,
           "F",

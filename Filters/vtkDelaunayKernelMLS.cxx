@@ -72,6 +72,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
   parameters.KeepNoiseWidths = this->KeepNoiseWidths;
   parameters.MaximumMoveNoiseWidths = this->MaximumMoveNoiseWidths;
+  parameters.OverSurfaceVotes = this->OverSurfaceVotes;
   parameters.MaximumResidualNoiseWidths = this->MaximumResidualNoiseWidths;
   parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
@@ -211,6 +212,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
   os << indent << "MaximumMoveNoiseWidths: " << this->MaximumMoveNoiseWidths << "\n";
+  os << indent << "OverSurfaceVotes: " << this->OverSurfaceVotes << "\n";
   os << indent << "MaximumResidualNoiseWidths: " << this->MaximumResidualNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";

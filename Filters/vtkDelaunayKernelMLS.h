@@ -14,11 +14,12 @@
  * nearest surface vertex. Points within no surface vertex's radius (nor
  * KeepNoiseWidths noise widths) are outliers (KeepRule), and so are points
  * their fit moves, or that lie over the tangent planes of their three nearest
- * surface vertices, farther than MaximumMoveNoiseWidths noise widths.
- * Each kept point is projected onto a plane + polynomial fitted, with the
- * Box (0/1) or Gaussian kernel, to its spread: its 1-ring (ONE_RING) or the
- * kept points within its spread radius (BALL, default). NumberOfPasses Jacobi
- * passes are made. Normals are oriented outward when input 0 carries the
+ * surface vertices, farther than MaximumMoveNoiseWidths noise widths, or that
+ * lie as far outside the oriented tangent planes of OverSurfaceVotes of their
+ * 16 nearest surface vertices. Each kept point is projected onto a plane +
+ * polynomial fitted, with the Box (0/1) or Gaussian kernel, to its spread: its
+ * 1-ring (ONE_RING) or the kept points within its spread radius (BALL, default).
+ * NumberOfPasses Jacobi passes are made. Normals are oriented outward when input 0 carries the
  * classifier's `InsideDirection` array.
  *
  * Output ports: 0 "Smoothed Points" (as vtkDelaunayMLSSmoothing port 0),
@@ -183,6 +184,21 @@ public:
 
   ///@{
   /**
+   * Drop a kept point (to the outliers output) whose smoothed position lies
+   * more than MaximumMoveNoiseWidths noise widths outside the oriented tangent
+   * planes of at least this many of its 16 nearest surface vertices, and no
+   * farther sideways from each than above it (default 5; 0 = off, the paper).
+   * Such a point floats over the surface on its outer side, like a clustered
+   * group of outliers whose own surface vertices shelter it from the test
+   * above. Needs the inside directions of the ball classification (the
+   * classifier's InsideDirection array).
+   */
+  vtkSetClampMacro(OverSurfaceVotes, int, 0, 16);
+  vtkGetMacro(OverSurfaceVotes, int);
+  ///@}
+
+  ///@{
+  /**
    * Drop a kept point (to the outliers output) whose last fit leaves an RMS
    * residual above this many estimated noise widths (default 0 = off, the
    * paper; 1.1 measured best on closed scans). The last pass fits positions
@@ -253,6 +269,7 @@ protected:
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
+  int OverSurfaceVotes = 5;
   double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;

@@ -85,6 +85,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Mls.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
   parameters.Mls.KeepNoiseWidths = this->KeepNoiseWidths;
   parameters.Mls.MaximumMoveNoiseWidths = this->MaximumMoveNoiseWidths;
+  parameters.Mls.OverSurfaceVotes = this->OverSurfaceVotes;
   parameters.Mls.MaximumResidualNoiseWidths = this->MaximumResidualNoiseWidths;
   parameters.Mls.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.Mls.RemoveFloatingPoints = this->RemoveFloatingPoints;
@@ -221,6 +222,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
   os << indent << "MaximumMoveNoiseWidths: " << this->MaximumMoveNoiseWidths << "\n";
+  os << indent << "OverSurfaceVotes: " << this->OverSurfaceVotes << "\n";
   os << indent << "MaximumResidualNoiseWidths: " << this->MaximumResidualNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";

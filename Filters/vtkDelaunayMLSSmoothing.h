@@ -23,7 +23,9 @@
  *    point is projected onto a plane + quadratic fitted to its spread with a
  *    0/1 (Delaunay) kernel; a point that its fit moves, or that lies over the
  *    tangent planes of its three nearest surface vertices, farther than
- *    MaximumMoveNoiseWidths noise widths is an outlier too.
+ *    MaximumMoveNoiseWidths noise widths is an outlier too, and so is one
+ *    that far outside the oriented tangent planes of OverSurfaceVotes of its
+ *    16 nearest surface vertices (a group floating over the surface).
  *
  * The triangulation of the points is built once.
  *
@@ -409,6 +411,21 @@ public:
 
   ///@{
   /**
+   * Drop a kept point (to the outliers output) whose smoothed position lies
+   * more than MaximumMoveNoiseWidths noise widths outside the oriented tangent
+   * planes of at least this many of its 16 nearest surface vertices, and no
+   * farther sideways from each than above it (default 5; 0 = off, the paper).
+   * Such a point floats over the surface on its outer side, like a clustered
+   * group of outliers whose own surface vertices shelter it from the test
+   * above. Needs the inside directions of the ball classification (the
+   * classifier's InsideDirection array).
+   */
+  vtkSetClampMacro(OverSurfaceVotes, int, 0, 16);
+  vtkGetMacro(OverSurfaceVotes, int);
+  ///@}
+
+  ///@{
+  /**
    * Drop a kept point (to the outliers output) whose last fit leaves an RMS
    * residual above this many estimated noise widths (default 0 = off, the
    * paper; 1.1 measured best on closed scans). The last pass fits positions
@@ -529,6 +546,7 @@ protected:
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
+  int OverSurfaceVotes = 5;
   double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;

@@ -874,6 +874,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("MaximumMoveNoiseWidths must lie in [0, 100]");
   }
+  if (this->OverSurfaceVotes < 0 || this->OverSurfaceVotes > OverSurfaceNeighbors)
+  {
+    throw InvalidParameterError("OverSurfaceVotes must lie in [0, 16]");
+  }
   if (!(this->KeepNoiseWidths >= 0.0 && this->KeepNoiseWidths <= 100.0))
   {
     throw InvalidParameterError("KeepNoiseWidths must lie in [0, 100]");
@@ -1284,47 +1288,179 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const bool noiseKnown = noise.Noise > 0.0;
   const double residualLimit = parameters.MaximumResidualNoiseWidths * noise.Noise;
   const double moveLimit = parameters.MaximumMoveNoiseWidths * noise.Noise;
-  std::vector<std::pair<double, KdTree::Index>> nearestVertices;
-  for (std::size_t k = 0; k < keptIndices.size(); ++k)
+  std::vector<Vec3> inside(insideDirection.empty() ? 0 : n, Vec3{ 0.0, 0.0, 0.0 });
+  for (std::uint32_t i : keptIndices)
   {
-    const std::uint32_t i = keptIndices[k];
-    // Far off its own fit, relative to how far its spread moved (optional).
-    const bool offItsFit = parameters.ResidualThreshold > 0.0 && result.FitDegree[i] != 0 &&
-      spreads[k].size() >= 6 && spreadMovement[i] > 0.0 &&
-      displacement[i] > parameters.ResidualThreshold * spreadMovement[i];
-    // In a thick, sparse layer off the surface that the first pass could not
-    // smooth into a sheet (clustered outliers, ghost layers).
-    const bool inThickLayer = residualTest && noiseKnown && lastResidual[i] > residualLimit;
-    // Near the surface, but farther from it than a sample could be: moved that
-    // far by its own fit, or lying that high over the fitted tangent planes of
-    // its nearest surface vertices. The second catches a layer off the surface
-    // whose points fit a sheet of their own and hardly move; asking three
-    // vertices spares a point next to one whose normal is off.
-    bool movedTooFar = false;
-    if (parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown)
+    const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
+    if (!insideDirection.empty())
     {
-      movedTooFar = SquaredDistance(current[i], points[i]) > moveLimit * moveLimit;
-      auto hasNormal = [&](std::uint32_t v)
-      { return Dot(result.Normals[v], result.Normals[v]) > 0.5; };
-      auto farAbove = [&](std::uint32_t v)
-      { return std::abs(Dot(result.Normals[v], points[i] - current[v])) > moveLimit; };
-      const std::uint32_t nearest = nearestSurface[i];
-      if (!movedTooFar && !result.OnSurface[i] && hasNormal(nearest) && farAbove(nearest))
+      inside[i] = Norm(insideDirection[i]) > 0.0 ? insideDirection[i] : insideDirection[s];
+    }
+  }
+  auto hasNormal = [&](std::uint32_t v) { return Dot(result.Normals[v], result.Normals[v]) > 0.5; };
+  // The over-surface test needs the sides, so the normals are oriented before
+  // the tests, among every kept point, and stay so.
+  bool overSurfaceTest = parameters.OverSurfaceVotes > 0 &&
+    parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown && !insideDirection.empty();
+  std::vector<std::uint8_t> flippedEarly;
+  if (overSurfaceTest)
+  {
+    std::vector<std::uint32_t> nodes;
+    for (std::uint32_t i : keptIndices)
+    {
+      if (hasNormal(i))
       {
-        // A vertex without a fitted normal has no say.
-        surfaceTree.KNearest(points[i], 3, nearestVertices);
-        movedTooFar = std::all_of(nearestVertices.begin(),
-          nearestVertices.end(),
-          [&](const std::pair<double, KdTree::Index>& hit)
-          {
-            const std::uint32_t v = surfaceVertices[hit.second];
-            return !hasNormal(v) || farAbove(v);
-          });
+        nodes.push_back(i);
       }
     }
-    if (offItsFit || inThickLayer || movedTooFar)
+    std::vector<Vec3> nodePositions(nodes.size());
+    for (std::size_t a = 0; a < nodes.size(); ++a)
     {
-      result.Kept[i] = 0;
+      nodePositions[a] = current[nodes[a]];
+    }
+    const KdTree nodeTree(nodePositions, parameters.Threads);
+    const std::vector<std::uint8_t> flipped = OrientAlongSpanningTree(
+      nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
+    flippedEarly.assign(n, 0);
+    for (std::size_t a = 0; a < nodes.size(); ++a)
+    {
+      flippedEarly[nodes[a]] = flipped[a];
+    }
+    // Where the noise hides the sides (a blob, a needle), outside means nothing.
+    overSurfaceTest = MeasureUnresolvedNoise(
+                        nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads)
+                        .Share <= UnresolvedNoise::WarningShare;
+  }
+  if (progress && !progress(0.9))
+  {
+    throw AbortedError();
+  }
+  // Each surface vertex's nearest surface vertices, found once: those of a
+  // point's nearest surface vertex screen it at a query per vertex, not per point.
+  const std::size_t askedVertices = std::min<std::size_t>(
+    static_cast<std::size_t>(MlsParameters::OverSurfaceNeighbors), surfaceVertices.size() - 1);
+  std::vector<std::uint32_t> vertexNeighbors, surfaceIndex;
+  if (overSurfaceTest)
+  {
+    surfaceIndex.assign(n, 0);
+    for (std::size_t a = 0; a < surfaceVertices.size(); ++a)
+    {
+      surfaceIndex[surfaceVertices[a]] = static_cast<std::uint32_t>(a);
+    }
+    vertexNeighbors.assign(surfaceVertices.size() * askedVertices, 0);
+    ParallelFor(surfaceVertices.size(),
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
+      {
+        std::vector<std::pair<double, KdTree::Index>> found;
+        double reach = 0.0;
+        for (std::size_t a = begin; a < end; ++a)
+        {
+          surfaceTree.KNearestNear(
+            surfacePoints[a], askedVertices, found, static_cast<std::int64_t>(a), reach);
+          for (std::size_t t = 0; t < askedVertices; ++t)
+          {
+            vertexNeighbors[a * askedVertices + t] =
+              surfaceVertices[t < found.size() ? found[t].second : a];
+          }
+        }
+      },
+      {});
+  }
+  // Over the surface: outside the tangent planes of many surface vertices
+  // near it, each seeing it more above than beside it (a plane's sag over a
+  // curved surface grows sideways, a floating point's height does not).
+  auto votesOver = [&](std::uint32_t i, std::uint32_t v)
+  {
+    if (v == i || !hasNormal(v))
+    {
+      return false;
+    }
+    const Vec3 offset = current[i] - current[v];
+    const double height = Dot(result.Normals[v], offset);
+    return height > moveLimit && Dot(offset, offset) <= 2.0 * height * height;
+  };
+  // The neighbours of the point's nearest surface vertex screen first (half
+  // the votes among them); only the few points that pass search their own.
+  auto floatsOverSurface =
+    [&](std::uint32_t i, std::vector<std::pair<double, KdTree::Index>>& nearestVertices)
+  {
+    const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
+    const std::size_t a = surfaceIndex[s];
+    int screen = votesOver(i, s) ? 1 : 0;
+    for (std::size_t t = 0; t < askedVertices; ++t)
+    {
+      screen += votesOver(i, vertexNeighbors[a * askedVertices + t]) ? 1 : 0;
+    }
+    if (2 * screen < parameters.OverSurfaceVotes)
+    {
+      return false;
+    }
+    surfaceTree.KNearest(current[i],
+      static_cast<std::size_t>(MlsParameters::OverSurfaceNeighbors) + (result.OnSurface[i] ? 1 : 0),
+      nearestVertices);
+    int votes = 0;
+    for (const auto& hit : nearestVertices)
+    {
+      if (votesOver(i, surfaceVertices[hit.second]) && ++votes >= parameters.OverSurfaceVotes)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::vector<std::uint8_t> removed(keptIndices.size(), 0);
+  ParallelFor(keptIndices.size(),
+    parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::pair<double, KdTree::Index>> nearestVertices;
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const std::uint32_t i = keptIndices[k];
+        // Far off its own fit, relative to how far its spread moved (optional).
+        const bool offItsFit = parameters.ResidualThreshold > 0.0 && result.FitDegree[i] != 0 &&
+          spreads[k].size() >= 6 && spreadMovement[i] > 0.0 &&
+          displacement[i] > parameters.ResidualThreshold * spreadMovement[i];
+        // In a thick, sparse layer off the surface that the first pass could not
+        // smooth into a sheet (clustered outliers, ghost layers).
+        const bool inThickLayer = residualTest && noiseKnown && lastResidual[i] > residualLimit;
+        // Near the surface, but farther from it than a sample could be: moved that
+        // far by its own fit, or lying that high over the fitted tangent planes of
+        // its nearest surface vertices. The second catches a layer off the surface
+        // whose points fit a sheet of their own and hardly move; asking three
+        // vertices spares a point next to one whose normal is off.
+        bool movedTooFar = false;
+        if (parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown)
+        {
+          movedTooFar = SquaredDistance(current[i], points[i]) > moveLimit * moveLimit;
+          auto farAbove = [&](std::uint32_t v)
+          { return std::abs(Dot(result.Normals[v], points[i] - current[v])) > moveLimit; };
+          const std::uint32_t nearest = nearestSurface[i];
+          if (!movedTooFar && !result.OnSurface[i] && hasNormal(nearest) && farAbove(nearest))
+          {
+            // A vertex without a fitted normal has no say.
+            surfaceTree.KNearest(points[i], 3, nearestVertices);
+            movedTooFar = std::all_of(nearestVertices.begin(),
+              nearestVertices.end(),
+              [&](const std::pair<double, KdTree::Index>& hit)
+              {
+                const std::uint32_t v = surfaceVertices[hit.second];
+                return !hasNormal(v) || farAbove(v);
+              });
+          }
+        }
+        const bool overSurface =
+          !movedTooFar && overSurfaceTest && floatsOverSurface(i, nearestVertices);
+        removed[k] = offItsFit || inThickLayer || movedTooFar || overSurface ? 1 : 0;
+      }
+    },
+    {});
+  for (std::size_t k = 0; k < keptIndices.size(); ++k)
+  {
+    if (removed[k])
+    {
+      result.Kept[keptIndices[k]] = 0;
     }
   }
   if (progress && !progress(0.93))
@@ -1332,7 +1468,6 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     throw AbortedError();
   }
 
-  std::vector<Vec3> inside(insideDirection.empty() ? 0 : n, Vec3{ 0.0, 0.0, 0.0 });
   for (std::uint32_t i : keptIndices)
   {
     if (!result.Kept[i])
@@ -1344,10 +1479,6 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     if (result.OnSurface[i] == 0)
     {
       result.SpreadRadius[i] = result.SpreadRadius[s];
-    }
-    if (!insideDirection.empty())
-    {
-      inside[i] = Norm(insideDirection[i]) > 0.0 ? insideDirection[i] : insideDirection[s];
     }
   }
   if (parameters.RemoveFloatingPoints && insideDirection.empty())
@@ -1373,8 +1504,19 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       nodePositions[a] = result.Positions[nodes[a]];
     }
     const KdTree nodeTree(nodePositions, parameters.Threads);
-    const std::vector<std::uint8_t> flipped = OrientAlongSpanningTree(
-      nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
+    std::vector<std::uint8_t> flipped(nodes.size(), 0);
+    if (flippedEarly.empty())
+    {
+      flipped = OrientAlongSpanningTree(
+        nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
+    }
+    else
+    {
+      for (std::size_t a = 0; a < nodes.size(); ++a)
+      {
+        flipped[a] = flippedEarly[nodes[a]];
+      }
+    }
     result.Unresolved = MeasureUnresolvedNoise(
       nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads);
     if (result.Unresolved.Share > UnresolvedNoise::WarningShare)

@@ -140,6 +140,20 @@ struct MlsParameters
    */
   double MaximumMoveNoiseWidths = 4.0;
   /**
+   * Drop a kept point whose smoothed position lies more than
+   * MaximumMoveNoiseWidths noise widths outside the oriented tangent planes of
+   * at least this many of its 16 nearest surface vertices, and no farther
+   * sideways from each than above it (0 = off, the paper). It floats over the
+   * surface on its outer side: a clustered group of outliers, whose own
+   * surface vertices shelter it from the test above. Needs the inside
+   * directions of the ball classification, and is skipped where the noise
+   * hides the sides (UnresolvedNoise::WarningShare). 5 of 16 keeps the low
+   * vegetation over the ground of an aerial scan; more neighbours or fewer
+   * votes remove more of the groups and of it (README).
+   */
+  int OverSurfaceVotes = 5;
+  static constexpr int OverSurfaceNeighbors = 16;
+  /**
    * Drop a kept point whose last fit leaves an RMS residual above this many
    * estimated noise widths (0 = off, the paper). The last pass fits the
    * positions the pass before smoothed, so a sheet of samples leaves a small

@@ -348,10 +348,27 @@ int main(int argc, char* argv[])
       model + ": clustered, residual test, true points lost",
       r.TrueLost,
       0.005);
-    Check(f.Ratio < 0.9 * kept.Ratio,
-      model + ": clustered, RemoveFloatingPoints ratio < 0.9x defaults",
+    // The over-surface test drops the group's points that its own surface
+    // vertices shelter from the move test: those vertices are few, the true
+    // ones under the group many, and these see it outside their planes.
+    dmls::PipelineParameters noOverSurface = Parameters(0);
+    noOverSurface.Mls.OverSurfaceVotes = 0;
+    const Measure under = RunDelaunayMLS(truth, clustered, noOverSurface);
+    PrintComparison(model + ": clustered outliers, over-surface test", kept, under);
+    // Measured (15K): clustered surviving 19 % / 6.7 % against 54 % / 16 %
+    // without (0.36x / 0.42x), ratio 0.499 / 0.435 against 0.643 / 0.480
+    // (0.78x / 0.91x), no true point lost (triceratops / bunny00).
+    CheckRelative(kept.ClusteredSurviving,
+      under.ClusteredSurviving,
+      0.6,
+      model + ": clustered surviving, over-surface test / without");
+    CheckRelative(
+      kept.Ratio, under.Ratio, 0.95, model + ": clustered, RMS ratio, over-surface / without");
+    // Measured (15K): ratio 0.417 / 0.417 against the defaults' 0.499 / 0.435.
+    Check(f.Ratio <= kept.Ratio,
+      model + ": clustered, RemoveFloatingPoints ratio <= the defaults'",
       f.Ratio,
-      0.9 * kept.Ratio);
+      kept.Ratio);
     Check(f.ClusteredSurviving <= 0.45,
       model + ": clustered, RemoveFloatingPoints clustered surviving",
       f.ClusteredSurviving,
@@ -384,13 +401,26 @@ int main(int argc, char* argv[])
     // about two spacings): the noise band's tails reach past the spread radius
     // of their surface vertex. The keep margin of a few estimated noise widths
     // holds them; the spread radius alone (the paper) loses them. Measured:
-    // 0.18 % lost with the margin (0.08 % before the move test), 1.1 % without;
-    // ratio 0.454 / 0.440 (the kept tails are the input's worst points).
+    // 0.26 % lost with the margin (0.08 % before the move test), 0.61 % without;
+    // ratio 0.451 / 0.447 (the kept tails are the input's worst points).
     const dmlsbench::GroundTruth truth(folder + "/elephant.off");
     dmlsbench::CaseSpec spec = Spec(60000, 0.01, 3);
     const dmlsbench::NoisyCase thick = truth.Make(spec);
-    const Measure margin = RunDelaunayMLS(truth, thick, Parameters(0));
-    const Measure bare = RunDelaunayMLS(truth, thick, Parameters(0, false, false));
+    // The over-surface test is off in both: it removes tails of its own here.
+    dmls::PipelineParameters withMargin = Parameters(0),
+                             withoutMargin = Parameters(0, false, false);
+    withMargin.Mls.OverSurfaceVotes = withoutMargin.Mls.OverSurfaceVotes = 0;
+    const Measure margin = RunDelaunayMLS(truth, thick, withMargin);
+    const Measure bare = RunDelaunayMLS(truth, thick, withoutMargin);
+    const Measure defaults = RunDelaunayMLS(truth, thick, Parameters(0));
+    std::printf("elephant 60K, sigma 1 %%, defaults: true points lost %.4f, ratio %.3f\n",
+      defaults.TrueLost,
+      defaults.Ratio);
+    // Measured: 0.37 % (0.26 % without the over-surface test).
+    Check(defaults.TrueLost <= 0.006,
+      "elephant 60K sigma 1 %: true points lost, defaults",
+      defaults.TrueLost,
+      0.006);
     std::printf("elephant 60K, sigma 1 %%: true points lost %.4f with the keep margin, %.4f "
                 "without; ratio %.3f / %.3f\n",
       margin.TrueLost,
