@@ -1289,15 +1289,28 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const double residualLimit = parameters.MaximumResidualNoiseWidths * noise.Noise;
   const double moveLimit = parameters.MaximumMoveNoiseWidths * noise.Noise;
   std::vector<Vec3> inside(insideDirection.empty() ? 0 : n, Vec3{ 0.0, 0.0, 0.0 });
-  for (std::uint32_t i : keptIndices)
+  if (!insideDirection.empty())
   {
-    const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
-    if (!insideDirection.empty())
+    for (std::uint32_t i : keptIndices)
     {
+      const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
       inside[i] = Norm(insideDirection[i]) > 0.0 ? insideDirection[i] : insideDirection[s];
     }
   }
   auto hasNormal = [&](std::uint32_t v) { return Dot(result.Normals[v], result.Normals[v]) > 0.5; };
+  // The graph the orientation runs on: the kept points with a fitted normal,
+  // at their smoothed positions.
+  auto gatherNodes = [&](std::vector<std::uint32_t>& nodes, std::vector<Vec3>& nodePositions)
+  {
+    for (std::uint32_t i : keptIndices)
+    {
+      if (result.Kept[i] && hasNormal(i))
+      {
+        nodes.push_back(i);
+        nodePositions.push_back(current[i]);
+      }
+    }
+  };
   // The over-surface test needs the sides, so the normals are oriented before
   // the tests, among every kept point, and stay so.
   bool overSurfaceTest = parameters.OverSurfaceVotes > 0 &&
@@ -1306,18 +1319,8 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   if (overSurfaceTest)
   {
     std::vector<std::uint32_t> nodes;
-    for (std::uint32_t i : keptIndices)
-    {
-      if (hasNormal(i))
-      {
-        nodes.push_back(i);
-      }
-    }
-    std::vector<Vec3> nodePositions(nodes.size());
-    for (std::size_t a = 0; a < nodes.size(); ++a)
-    {
-      nodePositions[a] = current[nodes[a]];
-    }
+    std::vector<Vec3> nodePositions;
+    gatherNodes(nodes, nodePositions);
     const KdTree nodeTree(nodePositions, parameters.Threads);
     const std::vector<std::uint8_t> flipped = OrientAlongSpanningTree(
       nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
@@ -1488,21 +1491,11 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   }
   if (!insideDirection.empty())
   {
-    // The kept points with a fitted normal, at their smoothed positions: the
-    // orientation and the floating-point test search the same tree.
+    // Those left after the tests: the orientation (unless it ran before
+    // them) and the floating-point test search the same tree.
     std::vector<std::uint32_t> nodes;
-    for (std::uint32_t i : keptIndices)
-    {
-      if (result.Kept[i] && Dot(result.Normals[i], result.Normals[i]) > 0.5)
-      {
-        nodes.push_back(i);
-      }
-    }
-    std::vector<Vec3> nodePositions(nodes.size());
-    for (std::size_t a = 0; a < nodes.size(); ++a)
-    {
-      nodePositions[a] = result.Positions[nodes[a]];
-    }
+    std::vector<Vec3> nodePositions;
+    gatherNodes(nodes, nodePositions);
     const KdTree nodeTree(nodePositions, parameters.Threads);
     std::vector<std::uint8_t> flipped(nodes.size(), 0);
     if (flippedEarly.empty())

@@ -111,12 +111,12 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   // sparse-layer test and the MLS stage.
   CoconeParameters cocone = parameters.Cocone;
   MlsParameters mls = parameters.Mls;
+  if (needNoise)
+  {
+    mls.KnownNoise = noiseAhead.valid() ? noiseAhead.get() : EstimateNoise(points, mls.Threads);
+  }
   if (cocone.SparseLayerFactor > 0.0 && cocone.NoiseWidth == 0.0)
   {
-    if (mls.KnownNoise.Noise == 0.0)
-    {
-      mls.KnownNoise = noiseAhead.valid() ? noiseAhead.get() : EstimateNoise(points, mls.Threads);
-    }
     cocone.NoiseWidth = mls.KnownNoise.Noise;
   }
   result.Sample = SelectSample(result.Balls, parameters.Side, result.Source, result.Warnings);
