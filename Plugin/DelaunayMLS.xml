@@ -171,7 +171,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </DoubleVectorProperty>
       <IntVectorProperty name="OverSurfaceVotes" command="SetOverSurfaceVotes" number_of_elements="1" default_values="5" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="16"/>
-        <Documentation>Drop a kept point, to Outliers, when its smoothed position lies more than Maximum Move Noise Widths noise widths outside the oriented tangent planes of at least this many of its 16 nearest surface vertices, and no farther sideways from each than above it (default 5; 0 = off, the paper). Such a point floats over the surface on its outer side, like a clustered group of outliers whose own surface vertices shelter it from the test of Maximum Move Noise Widths. Needs the inside directions of the ball classification.</Documentation>
+        <Documentation>Drop a kept point, to Outliers, when its smoothed position lies more than Maximum Move Noise Widths local noise widths (read over fewer neighbours than the noise of the move test, so curvature inflates it less) outside the oriented tangent planes of at least this many of its 16 nearest surface vertices, and no farther sideways from each than above it (default 5; 0 = off, the paper). Such a point floats over the surface on its outer side, like a clustered group of outliers whose own surface vertices shelter it from the test of Maximum Move Noise Widths. Needs the inside directions of the ball classification.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaximumResidualNoiseWidths" command="SetMaximumResidualNoiseWidths" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
@@ -448,7 +448,7 @@ Surface.
       </DoubleVectorProperty>
       <IntVectorProperty name="OverSurfaceVotes" command="SetOverSurfaceVotes" number_of_elements="1" default_values="5" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="16"/>
-        <Documentation>Drop a kept point, to Outliers, when its smoothed position lies more than Maximum Move Noise Widths noise widths outside the oriented tangent planes of at least this many of its 16 nearest surface vertices, and no farther sideways from each than above it (default 5; 0 = off, the paper). Such a point floats over the surface on its outer side, like a clustered group of outliers whose own surface vertices shelter it from the test of Maximum Move Noise Widths. Needs the inside directions of the ball classification.</Documentation>
+        <Documentation>Drop a kept point, to Outliers, when its smoothed position lies more than Maximum Move Noise Widths local noise widths (read over fewer neighbours than the noise of the move test, so curvature inflates it less) outside the oriented tangent planes of at least this many of its 16 nearest surface vertices, and no farther sideways from each than above it (default 5; 0 = off, the paper). Such a point floats over the surface on its outer side, like a clustered group of outliers whose own surface vertices shelter it from the test of Maximum Move Noise Widths. Needs the inside directions of the ball classification.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="MaximumResidualNoiseWidths" command="SetMaximumResidualNoiseWidths" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>

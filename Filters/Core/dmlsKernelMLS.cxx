@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
@@ -783,6 +784,12 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads)
 {
   constexpr std::size_t fitNeighbors = 128;
   constexpr std::size_t sampleCount = 4096;
+  // Fewer nearest follow a curved surface better, but a ball not much wider
+  // than the noise holds mostly points at its centre's own height and reads
+  // too little: the local estimate takes the fewest whose ball reaches
+  // reachNoiseWidths of their own estimate.
+  constexpr std::array<std::size_t, 6> localSizes{ 24, 32, 48, 64, 96, fitNeighbors };
+  constexpr double reachNoiseWidths = 5.0;
   NoiseEstimate estimate;
   if (points.size() <= fitNeighbors)
   {
@@ -793,43 +800,76 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads)
   // sample over the whole surface; in any order it stays deterministic.
   const std::size_t stride = std::max<std::size_t>(1, points.size() / sampleCount);
   const std::size_t count = (points.size() + stride - 1) / stride;
-  std::vector<double> residuals(count, -1.0), spacings(count, 0.0);
-  MlsParameters plain; // box kernel, quadratic
-  plain.Threads = threads;
+  std::vector<std::uint32_t> nearestIds(count * fitNeighbors, 0);
+  std::vector<double> reaches(count * localSizes.size(), 0.0), spacings(count, 0.0);
   ParallelFor(count,
     threads,
     [&](std::size_t begin, std::size_t end)
     {
       std::vector<std::pair<double, KdTree::Index>> nearest;
-      std::vector<std::uint32_t> neighbors;
       for (std::size_t t = begin; t < end; ++t)
       {
-        const std::size_t i = t * stride;
-        tree.KNearest(points[i], fitNeighbors, nearest);
-        neighbors.clear();
-        for (const auto& hit : nearest)
+        // More than 128 points, so the query always finds 128.
+        tree.KNearest(points[t * stride], fitNeighbors, nearest);
+        for (std::size_t h = 0; h < fitNeighbors; ++h)
         {
-          neighbors.push_back(hit.second);
+          nearestIds[t * fitNeighbors + h] = nearest[h].second;
         }
-        residuals[t] = FitAndProject(points[i], neighbors, points, 0.0, plain, false).Residual;
+        for (std::size_t j = 0; j < localSizes.size(); ++j)
+        {
+          reaches[t * localSizes.size() + j] = std::sqrt(nearest[localSizes[j] - 1].first);
+        }
         // Spacing over the surface: the k nearest cover a disc of radius r_k.
-        spacings[t] = std::sqrt(nearest.back().first * Pi / static_cast<double>(nearest.size()));
+        spacings[t] = std::sqrt(nearest.back().first * Pi / static_cast<double>(fitNeighbors));
       }
     },
     {});
-  std::vector<double> fitted;
-  for (double r : residuals)
+  MlsParameters plain; // box kernel, quadratic
+  plain.Threads = threads;
+  // Median RMS residual of the fits to each sample point's `size` nearest.
+  auto medianResidual = [&](std::size_t size)
   {
-    if (r >= 0.0)
-    {
-      fitted.push_back(r);
-    }
-  }
+    std::vector<double> residuals(count, -1.0);
+    ParallelFor(count,
+      threads,
+      [&](std::size_t begin, std::size_t end)
+      {
+        std::vector<std::uint32_t> neighbors;
+        for (std::size_t t = begin; t < end; ++t)
+        {
+          neighbors.assign(nearestIds.begin() + static_cast<std::ptrdiff_t>(t * fitNeighbors),
+            nearestIds.begin() + static_cast<std::ptrdiff_t>(t * fitNeighbors + size));
+          residuals[t] =
+            FitAndProject(points[t * stride], neighbors, points, 0.0, plain, false).Residual;
+        }
+      },
+      {});
+    residuals.erase(
+      std::remove_if(residuals.begin(), residuals.end(), [](double r) { return r < 0.0; }),
+      residuals.end());
+    return Median(residuals);
+  };
   const double spacing = Median(spacings);
-  if (!fitted.empty() && spacing > 0.0)
+  const double noise = medianResidual(fitNeighbors);
+  if (!(noise > 0.0) || !(spacing > 0.0))
   {
-    estimate.Noise = Median(fitted);
-    estimate.Spacing = spacing;
+    return estimate;
+  }
+  estimate.Noise = noise;
+  estimate.Spacing = spacing;
+  for (std::size_t j = 0; j < localSizes.size(); ++j)
+  {
+    const double local = localSizes[j] == fitNeighbors ? noise : medianResidual(localSizes[j]);
+    std::vector<double> reach(count);
+    for (std::size_t t = 0; t < count; ++t)
+    {
+      reach[t] = reaches[t * localSizes.size() + j];
+    }
+    if (localSizes[j] == fitNeighbors || Median(reach) >= reachNoiseWidths * local)
+    {
+      estimate.LocalNoise = local;
+      break;
+    }
   }
   return estimate;
 }
@@ -895,7 +935,8 @@ void MlsParameters::Validate() const
     throw InvalidParameterError("ResidualThreshold must be a finite number >= 0");
   }
   if (!(this->KnownNoise.Noise >= 0.0) || !std::isfinite(this->KnownNoise.Noise) ||
-    !(this->KnownNoise.Spacing >= 0.0) || !std::isfinite(this->KnownNoise.Spacing))
+    !(this->KnownNoise.Spacing >= 0.0) || !std::isfinite(this->KnownNoise.Spacing) ||
+    !(this->KnownNoise.LocalNoise >= 0.0) || !std::isfinite(this->KnownNoise.LocalNoise))
   {
     throw InvalidParameterError("KnownNoise must hold finite numbers >= 0");
   }
@@ -1288,6 +1329,12 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const bool noiseKnown = noise.Noise > 0.0;
   const double residualLimit = parameters.MaximumResidualNoiseWidths * noise.Noise;
   const double moveLimit = parameters.MaximumMoveNoiseWidths * noise.Noise;
+  // The over-surface test asks many vertices, so it can measure against the
+  // smaller local noise: where 128 points span curvature (dragon, 20K points at
+  // 0.25 % noise, reads 2.3 times the noise, the local estimate 1.0), a layer
+  // 5-10 noise widths off hides under the larger one.
+  const double overSurfaceLimit =
+    parameters.MaximumMoveNoiseWidths * (noise.LocalNoise > 0.0 ? noise.LocalNoise : noise.Noise);
   std::vector<Vec3> inside(insideDirection.empty() ? 0 : n, Vec3{ 0.0, 0.0, 0.0 });
   if (!insideDirection.empty())
   {
@@ -1381,7 +1428,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     }
     const Vec3 offset = current[i] - current[v];
     const double height = Dot(result.Normals[v], offset);
-    return height > moveLimit && Dot(offset, offset) <= 2.0 * height * height;
+    return height > overSurfaceLimit && Dot(offset, offset) <= 2.0 * height * height;
   };
   // The neighbours of the point's nearest surface vertex screen first (half
   // the votes among them); only the few points that pass search their own.

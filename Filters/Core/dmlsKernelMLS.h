@@ -48,6 +48,12 @@ struct NoiseEstimate
   double Noise = 0.0;
   /** Spacing those points imply: their disc of radius r holds 128 points, r sqrt(pi / 128). */
   double Spacing = 0.0;
+  /**
+   * The same residual from the fewest nearest (24, 32, 48, 64, 96 or 128)
+   * whose ball reaches five times it: closer to the noise alone where 128
+   * points span curvature a quadratic cannot follow (0 when not estimated).
+   */
+  double LocalNoise = 0.0;
 };
 
 struct MlsParameters
@@ -141,7 +147,8 @@ struct MlsParameters
   double MaximumMoveNoiseWidths = 4.0;
   /**
    * Drop a kept point whose smoothed position lies more than
-   * MaximumMoveNoiseWidths noise widths outside the oriented tangent planes of
+   * MaximumMoveNoiseWidths local noise widths (NoiseEstimate::LocalNoise,
+   * which curvature inflates less) outside the oriented tangent planes of
    * at least this many of its 16 nearest surface vertices, and no farther
    * sideways from each than above it (0 = off, the paper). It floats over the
    * surface on its outer side: a clustered group of outliers, whose own
@@ -220,7 +227,8 @@ struct MlsResult
  * The noise of a cloud from quadratic fits to the 128 nearest points of an
  * evenly spread sample of 4096 points (zero for 128 points or fewer). The keep
  * margin, the move test, the spread cap and the sparse-layer test of the
- * preliminary surface measure against it.
+ * preliminary surface measure against Noise, the over-surface test against
+ * LocalNoise.
  */
 NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads = 0);
 

@@ -327,8 +327,9 @@ int main(int argc, char* argv[])
     const Measure unmoved =
       RunDelaunayMLS(truth, clustered, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
     PrintComparison(model + ": clustered outliers, move test", kept, unmoved);
-    // Measured: 0.90x / 0.44x (triceratops / bunny00); the move of a point's
-    // own fit alone left 0.98x / 0.86x.
+    // Measured: 0.23x / 0.13x (triceratops / bunny00; at 0 the over-surface
+    // test, which shares the limit, is off too); the move of a point's own fit
+    // alone left 0.98x / 0.86x.
     CheckRelative(kept.ClusteredSurviving,
       unmoved.ClusteredSurviving,
       0.95,
@@ -355,16 +356,17 @@ int main(int argc, char* argv[])
     noOverSurface.Mls.OverSurfaceVotes = 0;
     const Measure under = RunDelaunayMLS(truth, clustered, noOverSurface);
     PrintComparison(model + ": clustered outliers, over-surface test", kept, under);
-    // Measured (15K): clustered surviving 19 % / 6.7 % against 54 % / 16 %
-    // without (0.36x / 0.42x), ratio 0.499 / 0.435 against 0.643 / 0.480
-    // (0.78x / 0.91x), no true point lost (triceratops / bunny00).
+    // Measured (15K): clustered surviving 14 % / 4.7 % against 54 % / 16 %
+    // without (0.26x / 0.29x; 0.36x / 0.42x measured against the 128-point
+    // noise instead of the local one), ratio 0.485 / 0.430 against
+    // 0.643 / 0.480 (0.75x / 0.90x), no true point lost (triceratops / bunny00).
     CheckRelative(kept.ClusteredSurviving,
       under.ClusteredSurviving,
-      0.6,
+      0.35,
       model + ": clustered surviving, over-surface test / without");
     CheckRelative(
       kept.Ratio, under.Ratio, 0.95, model + ": clustered, RMS ratio, over-surface / without");
-    // Measured (15K): ratio 0.417 / 0.417 against the defaults' 0.499 / 0.435.
+    // Measured (15K): ratio 0.417 / 0.417 against the defaults' 0.485 / 0.430.
     Check(f.Ratio <= kept.Ratio,
       model + ": clustered, RemoveFloatingPoints ratio <= the defaults'",
       f.Ratio,

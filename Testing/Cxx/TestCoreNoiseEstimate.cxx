@@ -7,7 +7,8 @@
 // cap must be the documented clamp of SpreadSizeNoiseFactor x the estimate
 // squared. On a smooth sphere, where no spread is too large, the smaller cap
 // may cost only a little accuracy (its gain is on thin parts and curvature:
-// core.accuracy and the benchmark).
+// core.accuracy and the benchmark). On a wavy plane whose waves a quadratic
+// over 128 points cannot follow, the local estimate must still read the noise.
 #include "dmlsKernelMLS.h"
 #include "dmlsPipeline.h"
 
@@ -95,8 +96,16 @@ int main()
     {
       raw[i] = { xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2] };
     }
-    const double direct = dmls::EstimateNoise(raw).Noise / spacing;
+    const dmls::NoiseEstimate directEstimate = dmls::EstimateNoise(raw);
+    const double direct = directEstimate.Noise / spacing;
     Check(direct >= low && direct <= high, tag + "EstimateNoise / spacing", direct, low, high);
+    // Measured: 0.25, 0.48, 0.96, 1.74.
+    const double local = directEstimate.LocalNoise / spacing;
+    Check(local >= 0.7 * ratio && local <= high,
+      tag + "local noise / spacing",
+      local,
+      0.7 * ratio,
+      high);
     const double wanted = std::round(defaults.Mls.SpreadSizeNoiseFactor * estimate * estimate);
     const double expected = std::max<double>(
       defaults.Mls.MinimumSpreadSize, std::min<double>(defaults.Mls.MaximumSpreadSize, wanted));
@@ -118,6 +127,35 @@ int main()
       // adaptive run unchanged and helps the fixed cap's 96-point spreads).
       Check(adaptive <= 1.09 * plain, tag + "RMS adaptive / fixed", adaptive / plain, 0.0, 1.09);
     }
+  }
+  {
+    // Waves 0.1 long and 0.01 high on the unit square, noise a quarter of the
+    // spacing: 128 points span half a wave.
+    std::mt19937_64 random(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    const double planeSpacing = 1.0 / std::sqrt(static_cast<double>(count));
+    const double sigma = 0.25 * planeSpacing, pi = 3.14159265358979323846;
+    std::vector<dmls::Vec3> wavy(count);
+    for (dmls::Vec3& p : wavy)
+    {
+      const double x = unit(random), y = unit(random);
+      p = {
+        x, y, 0.01 * std::sin(20.0 * pi * x) * std::sin(20.0 * pi * y) + sigma * gauss(random)
+      };
+    }
+    const dmls::NoiseEstimate estimate = dmls::EstimateNoise(wavy);
+    // Measured: 2.17 and 0.96.
+    Check(estimate.Noise / sigma >= 1.6,
+      "wavy plane: 128-point noise / sigma (curvature in it)",
+      estimate.Noise / sigma,
+      1.6,
+      HUGE_VAL);
+    Check(estimate.LocalNoise / sigma >= 0.7 && estimate.LocalNoise / sigma <= 1.15,
+      "wavy plane: local noise / sigma",
+      estimate.LocalNoise / sigma,
+      0.7,
+      1.15);
   }
   return failures == 0 ? 0 : 1;
 }
