@@ -338,14 +338,18 @@ void BuildSmoothedOutputs(vtkPointSet* input,
   vtkFieldData* fd = smoothed->GetFieldData();
   auto width = MakeArray<vtkDoubleArray>("EstimatedNoise", 1);
   width->SetValue(0, mls.Noise * cloud.Scale);
+  auto localWidth = MakeArray<vtkDoubleArray>("EstimatedLocalNoise", 1);
+  localWidth->SetValue(0, mls.LocalNoise * cloud.Scale);
   auto noise = MakeArray<vtkDoubleArray>("NoiseToSpacing", 1);
   noise->SetValue(0, mls.NoiseToSpacing);
   auto cap = MakeArray<vtkIntArray>("SpreadSizeCap", 1);
   cap->SetValue(0, static_cast<int>(mls.SpreadCap));
   fd->RemoveArray("EstimatedNoise");
+  fd->RemoveArray("EstimatedLocalNoise");
   fd->RemoveArray("NoiseToSpacing");
   fd->RemoveArray("SpreadSizeCap");
   fd->AddArray(width);
+  fd->AddArray(localWidth);
   fd->AddArray(noise);
   fd->AddArray(cap);
   if (outliers)

@@ -39,7 +39,9 @@
  *   these, and the input's active normals, are kept as `Input<Name>`. Field
  *   data `EstimatedNoise` (in the input's units), `NoiseToSpacing` and
  *   `SpreadSizeCap`: the cloud's noise, the same over its spacing and the
- *   spread cap it set (see SpreadSizeNoiseFactor, KeepNoiseWidths).
+ *   spread cap it set (see SpreadSizeNoiseFactor, KeepNoiseWidths), and
+ *   `EstimatedLocalNoise`, the noise read over fewer neighbours, which
+ *   OverSurfaceVotes measures against.
  * - 1 "Smoothed Surface": the preliminary surface with its vertices at their
  *   smoothed positions (same connectivity). The surface ports' triangles face
  *   outward, the way the normals do.

@@ -1034,6 +1034,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     noise = parameters.KnownNoise.Noise > 0.0 ? parameters.KnownNoise
                                               : EstimateNoise(points, parameters.Threads);
     result.Noise = noise.Noise;
+    result.LocalNoise = noise.LocalNoise;
     result.NoiseToSpacing = noise.Spacing > 0.0 ? noise.Noise / noise.Spacing : 0.0;
   }
   // A band a few spacings thick needs many points to average, a thin one is

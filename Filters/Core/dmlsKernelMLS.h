@@ -218,6 +218,8 @@ struct MlsResult
   double Noise = 0.0;
   double NoiseToSpacing = 0.0;
   std::size_t SpreadCap = 0;
+  /** The local noise the over-surface test measured against (NoiseEstimate::LocalNoise). */
+  double LocalNoise = 0.0;
   /** Measured where the normals could be oriented (the inside directions were given). */
   UnresolvedNoise Unresolved;
   WarningList Warnings;

@@ -200,6 +200,11 @@ int main()
   const double width = estimatedNoise ? estimatedNoise->GetTuple1(0) : -1.0;
   std::printf("estimated noise %.5f (true %.5f)\n", width, sigma);
   Check(width > 0.7 * sigma && width < 1.3 * sigma, "field data EstimatedNoise near sigma");
+  vtkDataArray* localNoise = smoothed->GetFieldData()->GetArray("EstimatedLocalNoise");
+  const double localWidth = localNoise ? localNoise->GetTuple1(0) : -1.0;
+  std::printf("estimated local noise %.5f\n", localWidth);
+  Check(localWidth > 0.7 * sigma && localWidth < 1.3 * sigma,
+    "field data EstimatedLocalNoise near sigma");
   Check(cap == smoothing->GetMinimumSpreadSize() &&
       smoothed->GetPointData()->GetArray("SpreadSize")->GetRange()[1] <= cap,
     "field data SpreadSizeCap is the floor at this noise and bounds SpreadSize");
