@@ -188,8 +188,8 @@ public:
    * more than MaximumMoveNoiseWidths local noise widths (read over fewer
    * neighbours than the move test's, so curvature inflates it less) outside
    * the oriented tangent planes of at least this many of its 16 nearest
-   * surface vertices, and no
-   * farther sideways from each than above it (default 5; 0 = off, the paper).
+   * surface vertices, and no farther sideways from each than above it
+   * (default 5; 0 = off, the paper).
    * Such a point floats over the surface on its outer side, like a clustered
    * group of outliers whose own surface vertices shelter it from the test
    * above. Needs the inside directions of the ball classification (the
