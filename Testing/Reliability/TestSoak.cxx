@@ -5,7 +5,7 @@
 // coordinates, duplicates), by fresh filters with 1 or 2 threads and by one
 // long-lived filter whose input changes. Each case must give bitwise the same
 // outputs every time on all six ports (point counts and order, coordinates,
-// point data, triangles and their vertex order), and the resident memory must
+// point data, triangles and their vertex order), and the memory in use must
 // not grow after a warm-up.
 #include "ReliabilityClouds.h"
 
@@ -31,6 +31,13 @@
 #endif
 #endif
 
+// glibc counts the bytes its heap has handed out and not had back; that is the
+// leak measure, while the resident size also moves with arena fragmentation.
+#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+#include <malloc.h>
+#define DMLS_HEAP_IN_USE 1
+#endif
+
 using namespace dmlsreliability;
 
 namespace
@@ -52,6 +59,16 @@ long ResidentKiB()
   }
   return -1;
 }
+
+#ifdef DMLS_HEAP_IN_USE
+// Heap bytes handed out and not freed, in KiB: small blocks in every arena plus
+// the blocks served by mmap.
+long HeapInUseKiB()
+{
+  const struct mallinfo2 info = mallinfo2();
+  return static_cast<long>((info.uordblks + info.hblkhd) / 1024);
+}
+#endif
 
 // FNV-1a over bytes.
 class Digest
@@ -209,6 +226,7 @@ int main()
 
   vtkNew<vtkDelaunayMLSSmoothing> longLived;
   std::vector<long> resident;
+  std::vector<long> heapInUse;
   int mismatches = 0;
   for (int run = 0; run < runs; ++run)
   {
@@ -255,6 +273,9 @@ int main()
         static_cast<long long>(c.Kept));
     }
     resident.push_back(ResidentKiB());
+#ifdef DMLS_HEAP_IN_USE
+    heapInUse.push_back(HeapInUseKiB());
+#endif
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -264,29 +285,72 @@ int main()
 
   // Memory: the median of the ten runs after the warm-up against the median of
   // the last ten and the peak after the warm-up.
-  const std::vector<long> after(resident.begin() + warmUp, resident.begin() + warmUp + 10);
-  const std::vector<long> last(resident.end() - 10, resident.end());
-  const long base = Median(after);
-  const long end = Median(last);
-  const long peak = *std::max_element(resident.begin() + warmUp, resident.end());
+  struct Growth
+  {
+    long Base, End, Peak;
+  };
+  const auto growthOf = [warmUp](const std::vector<long>& series)
+  {
+    const std::vector<long> after(series.begin() + warmUp, series.begin() + warmUp + 10);
+    const std::vector<long> last(series.end() - 10, series.end());
+    return Growth{
+      Median(after), Median(last), *std::max_element(series.begin() + warmUp, series.end())
+    };
+  };
+  const Growth rss = growthOf(resident);
   std::printf("resident memory: %ld KiB after the first run, %ld KiB after the warm-up, "
               "%ld KiB at the end, peak %ld KiB\n",
     resident.front(),
-    base,
-    end,
-    peak);
-#ifdef DMLS_UNDER_ASAN
+    rss.Base,
+    rss.End,
+    rss.Peak);
+#if defined(DMLS_UNDER_ASAN)
   std::printf("AddressSanitizer: its quarantine holds freed memory, the resident size says "
               "nothing; LeakSanitizer checks for leaks at exit\n");
+#elif defined(DMLS_HEAP_IN_USE)
+  // The heap in use also holds the long-lived filter's last outputs, so it is
+  // compared run by run between two cycles of the same cases, ways and
+  // long-lived state: the first cycle after the warm-up and the last one.
+  const int cycle = 3 * static_cast<int>(cases.size());
+  const int lastCycle = warmUp + ((runs - warmUp) / cycle - 1) * cycle;
+  std::vector<long> heapGrowth;
+  for (int run = 0; run < cycle; ++run)
+  {
+    heapGrowth.push_back(heapInUse[lastCycle + run] - heapInUse[warmUp + run]);
+  }
+  const long medianHeapGrowth = Median(heapGrowth);
+  const long largestHeapGrowth = *std::max_element(heapGrowth.begin(), heapGrowth.end());
+  std::printf("heap in use: %ld KiB after the first run, growth from runs %d-%d to runs %d-%d: "
+              "median %ld KiB, largest %ld KiB\n",
+    heapInUse.front(),
+    warmUp,
+    warmUp + cycle - 1,
+    lastCycle,
+    lastCycle + cycle - 1,
+    medianHeapGrowth,
+    largestHeapGrowth);
+  // Measured on the ParaView host: the heap in use grows by 10 KiB (median) and
+  // 23 KiB (largest) over 150 runs, the resident size by -1000 to +2400 KiB
+  // (arena fragmentation, more under load), so the leak checks read the heap.
+  // Leaking one copy of the input per run adds 3770 KiB.
+  const long bound = 256;
+  Check(medianHeapGrowth < bound,
+    "no heap growth after the warm-up (median " + std::to_string(medianHeapGrowth) + " KiB)");
+  Check(largestHeapGrowth < 2 * bound,
+    "no heap growth in any run after the warm-up (largest " + std::to_string(largestHeapGrowth) +
+      " KiB)");
+  // The resident size only has to stay bounded: leaking every run's outputs
+  // adds tens of MiB.
+  Check(rss.Peak - rss.Base < 8192,
+    "resident size bounded after the warm-up (" + std::to_string(rss.Peak - rss.Base) + " KiB)");
 #else
-  // Measured on the ParaView host: -1000 to +500 KiB over 180 runs (allocator
-  // noise); leaking one copy of the input per run adds 3400 KiB, leaking the
-  // outputs of every run far more.
-  const long bound = 2048;
-  Check(end - base < bound,
-    "no memory growth after the warm-up (" + std::to_string(end - base) + " KiB)");
-  Check(peak - base < 2 * bound,
-    "no peak growth after the warm-up (" + std::to_string(peak - base) + " KiB)");
+  // Without the heap counters: -1000 to +2400 KiB over 180 runs (allocator
+  // noise); leaking one copy of the input per run adds 3400 KiB.
+  const long bound = 4096;
+  Check(rss.End - rss.Base < bound,
+    "no memory growth after the warm-up (" + std::to_string(rss.End - rss.Base) + " KiB)");
+  Check(rss.Peak - rss.Base < 2 * bound,
+    "no peak growth after the warm-up (" + std::to_string(rss.Peak - rss.Base) + " KiB)");
 #endif
   return Finish();
 }
