@@ -617,10 +617,11 @@ const std::vector<Group>& Groups()
         { "--over-surface-votes",
           nullptr,
           "N",
-          "drop, as an outlier, a kept point lying more than --maximum-move-noise-widths local "
-          "noise widths (read over fewer neighbours, so curvature inflates them less) outside "
-          "the oriented tangent planes of N of its 16 nearest surface vertices (a group "
-          "floating over the surface); 0 = off",
+          "drop, as an outlier, a kept point lying between --maximum-move-noise-widths and "
+          "three times as many local noise widths (read over fewer neighbours, so curvature "
+          "inflates them less) outside the oriented tangent planes of N of its 16 nearest "
+          "surface vertices, and still half that limit out once smoothed (a group floating "
+          "over the surface); 0 = off",
           "OverSurfaceVotes",
           [](Filter* f) { return std::to_string(f->GetOverSurfaceVotes()); },
           [](const std::string& o, const std::string& v, Filter* f, Settings&)

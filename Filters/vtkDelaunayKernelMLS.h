@@ -15,12 +15,12 @@
  * KeepNoiseWidths noise widths) are outliers (KeepRule), and so are points
  * their fit moves, or that lie over the tangent planes of their three nearest
  * surface vertices, farther than MaximumMoveNoiseWidths noise widths, or that
- * lie as far outside the oriented tangent planes of OverSurfaceVotes of their
- * 16 nearest surface vertices. Each kept point is projected onto a plane +
- * polynomial fitted, with the Box (0/1) or Gaussian kernel, to its spread: its
- * 1-ring (ONE_RING) or the kept points within its spread radius (BALL, default).
- * NumberOfPasses Jacobi passes are made. Normals are oriented outward when input 0 carries the
- * classifier's `InsideDirection` array.
+ * lay as far, but not three times as far, outside the oriented tangent planes
+ * of OverSurfaceVotes of their 16 nearest surface vertices. Each kept point is projected onto a
+ * plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its spread: its 1-ring
+ * (ONE_RING) or the kept points within its spread radius (BALL, default). NumberOfPasses Jacobi
+ * passes are made. Normals are oriented outward when input 0 carries the classifier's
+ * `InsideDirection` array.
  *
  * Output ports: 0 "Smoothed Points" (as vtkDelaunayMLSSmoothing port 0),
  * 1 "Smoothed Surface" (input 1's connectivity, smoothed vertices),
@@ -184,16 +184,19 @@ public:
 
   ///@{
   /**
-   * Drop a kept point (to the outliers output) whose smoothed position lies
-   * more than MaximumMoveNoiseWidths local noise widths (read over fewer
-   * neighbours than the move test's, so curvature inflates it less) outside
-   * the oriented tangent planes of at least this many of its 16 nearest
-   * surface vertices, and no farther sideways from each than above it
-   * (default 5; 0 = off, the paper).
+   * Drop a kept point (to the outliers output) whose input position lies
+   * between MaximumMoveNoiseWidths and three times as many local noise widths
+   * (read over fewer neighbours than the move test's, so curvature inflates
+   * them less) outside the oriented tangent planes of at least this many of
+   * its 16 nearest surface vertices, no farther sideways from each than above
+   * it, and whose smoothed position still lies half that limit outside them
+   * (default 4; 0 = off, the paper).
    * Such a point floats over the surface on its outer side, like a clustered
    * group of outliers whose own surface vertices shelter it from the test
-   * above. Needs the inside directions of the ball classification (the
-   * classifier's InsideDirection array).
+   * above; the fit pulls it toward the surface, so its input height tells.
+   * Points higher up stand on the surface (the vegetation over an aerial
+   * scan's ground) and are not asked. Needs the inside directions of the ball
+   * classification (the classifier's InsideDirection array).
    */
   vtkSetClampMacro(OverSurfaceVotes, int, 0, 16);
   vtkGetMacro(OverSurfaceVotes, int);
@@ -271,7 +274,7 @@ protected:
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
-  int OverSurfaceVotes = 5;
+  int OverSurfaceVotes = 4;
   double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;

@@ -24,8 +24,9 @@
  *    0/1 (Delaunay) kernel; a point that its fit moves, or that lies over the
  *    tangent planes of its three nearest surface vertices, farther than
  *    MaximumMoveNoiseWidths noise widths is an outlier too, and so is one
- *    that far outside the oriented tangent planes of OverSurfaceVotes of its
- *    16 nearest surface vertices (a group floating over the surface).
+ *    that lay that far outside the oriented tangent planes of OverSurfaceVotes
+ *    of its 16 nearest surface vertices, but not three times as far (a group
+ *    floating over the surface).
  *
  * The triangulation of the points is built once.
  *
@@ -413,16 +414,19 @@ public:
 
   ///@{
   /**
-   * Drop a kept point (to the outliers output) whose smoothed position lies
-   * more than MaximumMoveNoiseWidths local noise widths (read over fewer
-   * neighbours than the move test's, so curvature inflates it less) outside
-   * the oriented tangent planes of at least this many of its 16 nearest
-   * surface vertices, and no farther sideways from each than above it
-   * (default 5; 0 = off, the paper).
+   * Drop a kept point (to the outliers output) whose input position lies
+   * between MaximumMoveNoiseWidths and three times as many local noise widths
+   * (read over fewer neighbours than the move test's, so curvature inflates
+   * them less) outside the oriented tangent planes of at least this many of
+   * its 16 nearest surface vertices, no farther sideways from each than above
+   * it, and whose smoothed position still lies half that limit outside them
+   * (default 4; 0 = off, the paper).
    * Such a point floats over the surface on its outer side, like a clustered
    * group of outliers whose own surface vertices shelter it from the test
-   * above. Needs the inside directions of the ball classification (the
-   * classifier's InsideDirection array).
+   * above; the fit pulls it toward the surface, so its input height tells.
+   * Points higher up stand on the surface (the vegetation over an aerial
+   * scan's ground) and are not asked. Needs the inside directions of the ball
+   * classification (the classifier's InsideDirection array).
    */
   vtkSetClampMacro(OverSurfaceVotes, int, 0, 16);
   vtkGetMacro(OverSurfaceVotes, int);
@@ -550,7 +554,7 @@ protected:
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
-  int OverSurfaceVotes = 5;
+  int OverSurfaceVotes = 4;
   double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;

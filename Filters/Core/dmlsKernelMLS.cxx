@@ -1419,17 +1419,23 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       {});
   }
   // Over the surface: outside the tangent planes of many surface vertices
-  // near it, each seeing it more above than beside it (a plane's sag over a
-  // curved surface grows sideways, a floating point's height does not).
+  // near it. Its input position lies between one and
+  // OverSurfaceHeightRange times the limit out, each vertex seeing it more
+  // above than beside it (a plane's sag over a curved surface grows sideways,
+  // a floating point's height does not); its smoothed position still lies
+  // half the limit out, since the fit pulls a layer toward the sheet beneath.
   auto votesOver = [&](std::uint32_t i, std::uint32_t v)
   {
     if (v == i || !hasNormal(v))
     {
       return false;
     }
-    const Vec3 offset = current[i] - current[v];
+    const Vec3 offset = points[i] - current[v];
     const double height = Dot(result.Normals[v], offset);
-    return height > overSurfaceLimit && Dot(offset, offset) <= 2.0 * height * height;
+    return height > overSurfaceLimit &&
+      height < MlsParameters::OverSurfaceHeightRange * overSurfaceLimit &&
+      Dot(offset, offset) <= 2.0 * height * height &&
+      Dot(result.Normals[v], current[i] - current[v]) > 0.5 * overSurfaceLimit;
   };
   // The neighbours of the point's nearest surface vertex screen first (half
   // the votes among them); only the few points that pass search their own.

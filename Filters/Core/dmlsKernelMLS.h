@@ -146,20 +146,27 @@ struct MlsParameters
    */
   double MaximumMoveNoiseWidths = 4.0;
   /**
-   * Drop a kept point whose smoothed position lies more than
+   * Drop a kept point whose input position lies more than
    * MaximumMoveNoiseWidths local noise widths (NoiseEstimate::LocalNoise,
-   * which curvature inflates less) outside the oriented tangent planes of
-   * at least this many of its 16 nearest surface vertices, and no farther
-   * sideways from each than above it (0 = off, the paper). It floats over the
-   * surface on its outer side: a clustered group of outliers, whose own
-   * surface vertices shelter it from the test above. Needs the inside
-   * directions of the ball classification, and is skipped where the noise
-   * hides the sides (UnresolvedNoise::WarningShare). 5 of 16 keeps the low
-   * vegetation over the ground of an aerial scan; more neighbours or fewer
-   * votes remove more of the groups and of it (README).
+   * which curvature inflates less), but less than OverSurfaceHeightRange
+   * times that, outside the oriented tangent planes of at least this many of
+   * its 16 nearest surface vertices, no farther sideways from each than above
+   * it, and whose smoothed position still lies half the limit outside them
+   * (0 = off, the paper). It floats over the surface on its outer side: a
+   * clustered group of outliers, whose own surface vertices shelter it from
+   * the test above. The fit pulls such a point toward the surface beneath
+   * (smoothed heights are about half the input ones), so the input height is
+   * the one that tells. The groups' points that survive the other tests lie
+   * 4.5-8.5 local widths out; the low vegetation over an aerial scan's ground
+   * that these votes would take lies 13-36 widths up, hence the range. Needs
+   * the inside directions of the ball classification, and is skipped where
+   * the noise hides the sides (UnresolvedNoise::WarningShare). Fewer votes
+   * remove more of the groups and more true points where the noise is thick
+   * (README).
    */
-  int OverSurfaceVotes = 5;
+  int OverSurfaceVotes = 4;
   static constexpr int OverSurfaceNeighbors = 16;
+  static constexpr double OverSurfaceHeightRange = 3.0;
   /**
    * Drop a kept point whose last fit leaves an RMS residual above this many
    * estimated noise widths (0 = off, the paper). The last pass fits the

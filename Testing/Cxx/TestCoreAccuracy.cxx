@@ -288,7 +288,7 @@ int main(int argc, char* argv[])
     const Measure u =
       RunDelaunayMLS(truth, outliers, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
     PrintComparison(model + ": uniform outliers, move test", o, u);
-    // Measured: 0.76x / 0.74x (triceratops / bunny00).
+    // Measured: 0.73x / 0.74x (triceratops / bunny00).
     CheckRelative(o.UniformSurviving,
       u.UniformSurviving,
       0.88,
@@ -327,7 +327,7 @@ int main(int argc, char* argv[])
     const Measure unmoved =
       RunDelaunayMLS(truth, clustered, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
     PrintComparison(model + ": clustered outliers, move test", kept, unmoved);
-    // Measured: 0.23x / 0.13x (triceratops / bunny00; at 0 the over-surface
+    // Measured: 0.12x / 0.08x (triceratops / bunny00; at 0 the over-surface
     // test, which shares the limit, is off too); the move of a point's own fit
     // alone left 0.98x / 0.86x.
     CheckRelative(kept.ClusteredSurviving,
@@ -356,17 +356,18 @@ int main(int argc, char* argv[])
     noOverSurface.Mls.OverSurfaceVotes = 0;
     const Measure under = RunDelaunayMLS(truth, clustered, noOverSurface);
     PrintComparison(model + ": clustered outliers, over-surface test", kept, under);
-    // Measured (15K): clustered surviving 14 % / 4.7 % against 54 % / 16 %
-    // without (0.26x / 0.29x; 0.36x / 0.42x measured against the 128-point
-    // noise instead of the local one), ratio 0.485 / 0.430 against
-    // 0.643 / 0.480 (0.75x / 0.90x), no true point lost (triceratops / bunny00).
+    // Measured (15K): clustered surviving 7.3 % / 2.7 % against 54 % / 16 %
+    // without (0.14x / 0.17x; 0.26x / 0.29x with the smoothed heights alone, 4
+    // local noise widths and 5 votes; 0.36x / 0.42x against the 128-point
+    // noise), ratio 0.459 / 0.426 against 0.643 / 0.480 (0.71x / 0.89x), no
+    // true point lost (triceratops / bunny00).
     CheckRelative(kept.ClusteredSurviving,
       under.ClusteredSurviving,
-      0.35,
+      0.25,
       model + ": clustered surviving, over-surface test / without");
     CheckRelative(
       kept.Ratio, under.Ratio, 0.95, model + ": clustered, RMS ratio, over-surface / without");
-    // Measured (15K): ratio 0.417 / 0.417 against the defaults' 0.485 / 0.430.
+    // Measured (15K): ratio 0.417 / 0.417 against the defaults' 0.459 / 0.426.
     Check(f.Ratio <= kept.Ratio,
       model + ": clustered, RemoveFloatingPoints ratio <= the defaults'",
       f.Ratio,
@@ -418,7 +419,8 @@ int main(int argc, char* argv[])
     std::printf("elephant 60K, sigma 1 %%, defaults: true points lost %.4f, ratio %.3f\n",
       defaults.TrueLost,
       defaults.Ratio);
-    // Measured: 0.37 % (0.26 % without the over-surface test).
+    // Measured: 0.46 % (0.26 % without the over-surface test, 0.37 % with it
+    // on the smoothed heights alone).
     Check(defaults.TrueLost <= 0.006,
       "elephant 60K sigma 1 %: true points lost, defaults",
       defaults.TrueLost,
