@@ -787,8 +787,8 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads)
   // Fewer nearest follow a curved surface better, but a ball not much wider
   // than the noise holds mostly points at its centre's own height and reads
   // too little: the local estimate takes the fewest whose ball reaches
-  // reachNoiseWidths of their own estimate.
-  constexpr std::array<std::size_t, 6> localSizes{ 24, 32, 48, 64, 96, fitNeighbors };
+  // reachNoiseWidths of their own estimate, else all fitNeighbors.
+  constexpr std::array<std::size_t, 5> localSizes{ 24, 32, 48, 64, 96 };
   constexpr double reachNoiseWidths = 5.0;
   NoiseEstimate estimate;
   if (points.size() <= fitNeighbors)
@@ -857,15 +857,16 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads)
   }
   estimate.Noise = noise;
   estimate.Spacing = spacing;
+  estimate.LocalNoise = noise;
   for (std::size_t j = 0; j < localSizes.size(); ++j)
   {
-    const double local = localSizes[j] == fitNeighbors ? noise : medianResidual(localSizes[j]);
+    const double local = medianResidual(localSizes[j]);
     std::vector<double> reach(count);
     for (std::size_t t = 0; t < count; ++t)
     {
       reach[t] = reaches[t * localSizes.size() + j];
     }
-    if (localSizes[j] == fitNeighbors || Median(reach) >= reachNoiseWidths * local)
+    if (Median(reach) >= reachNoiseWidths * local)
     {
       estimate.LocalNoise = local;
       break;

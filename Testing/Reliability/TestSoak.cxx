@@ -33,7 +33,8 @@
 
 // glibc counts the bytes its heap has handed out and not had back; that is the
 // leak measure, while the resident size also moves with arena fragmentation.
-#if defined(__GLIBC__) && (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
+#if !defined(DMLS_UNDER_ASAN) && defined(__GLIBC__) &&                                             \
+  (__GLIBC__ > 2 || (__GLIBC__ == 2 && __GLIBC_MINOR__ >= 33))
 #include <malloc.h>
 #define DMLS_HEAP_IN_USE 1
 #endif
