@@ -626,6 +626,17 @@ const std::vector<Group>& Groups()
           [](Filter* f) { return std::to_string(f->GetOverSurfaceVotes()); },
           [](const std::string& o, const std::string& v, Filter* f, Settings&)
           { f->SetOverSurfaceVotes(Integer(o, v, 0, 16)); } },
+        { "--layer-probe-votes",
+          nullptr,
+          "N",
+          "drop, as an outlier, a kept point whose normal line passes, 3 to 12 local noise widths "
+          "away on either side, within 2 widths of N surface vertices of a sheet 1.3 times denser "
+          "(1.5 where it faces away) that see it that far off their tangent planes (a group that "
+          "is a sheet of its own in a dense cloud); 0 = off",
+          "LayerProbeVotes",
+          [](Filter* f) { return std::to_string(f->GetLayerProbeVotes()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          { f->SetLayerProbeVotes(Integer(o, v, 0, 64)); } },
         { "--maximum-residual-noise-widths",
           nullptr,
           "F",

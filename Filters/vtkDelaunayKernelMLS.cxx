@@ -73,6 +73,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
   parameters.KeepNoiseWidths = this->KeepNoiseWidths;
   parameters.MaximumMoveNoiseWidths = this->MaximumMoveNoiseWidths;
   parameters.OverSurfaceVotes = this->OverSurfaceVotes;
+  parameters.LayerProbeVotes = this->LayerProbeVotes;
   parameters.MaximumResidualNoiseWidths = this->MaximumResidualNoiseWidths;
   parameters.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
@@ -213,6 +214,7 @@ void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
   os << indent << "MaximumMoveNoiseWidths: " << this->MaximumMoveNoiseWidths << "\n";
   os << indent << "OverSurfaceVotes: " << this->OverSurfaceVotes << "\n";
+  os << indent << "LayerProbeVotes: " << this->LayerProbeVotes << "\n";
   os << indent << "MaximumResidualNoiseWidths: " << this->MaximumResidualNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";

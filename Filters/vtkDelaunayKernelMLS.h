@@ -16,7 +16,8 @@
  * their fit moves, or that lie over the tangent planes of their three nearest
  * surface vertices, farther than MaximumMoveNoiseWidths noise widths, or that
  * lay as far, but not three times as far, outside the oriented tangent planes
- * of OverSurfaceVotes of their 16 nearest surface vertices. Each kept point is projected onto a
+ * of OverSurfaceVotes of their 16 nearest surface vertices, or a few widths off LayerProbeVotes
+ * vertices of a denser sheet along their normal. Each kept point is projected onto a
  * plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its spread: its 1-ring
  * (ONE_RING) or the kept points within its spread radius (BALL, default). NumberOfPasses Jacobi
  * passes are made. Normals are oriented outward when input 0 carries the classifier's
@@ -204,6 +205,23 @@ public:
 
   ///@{
   /**
+   * Drop, too, a kept point whose normal line passes, 3 to 12 local noise
+   * widths away on either side, within 2 widths of at least this many surface
+   * vertices of a denser sheet: each sees the point as far off its tangent
+   * plane as OverSurfaceVotes asks (on either side), and the point's spacing
+   * is 1.3 times theirs, 1.5 where the vertex faces away from it (default 3;
+   * 0 = off, the paper). In a dense cloud a clustered group becomes a sheet
+   * of the preliminary surface that shelters its own points from the test
+   * above; the surface beneath lies along their normals. The two faces of a
+   * thin part lie so too, but are equally dense. Needs what OverSurfaceVotes
+   * needs.
+   */
+  vtkSetClampMacro(LayerProbeVotes, int, 0, 64);
+  vtkGetMacro(LayerProbeVotes, int);
+  ///@}
+
+  ///@{
+  /**
    * Drop a kept point (to the outliers output) whose last fit leaves an RMS
    * residual above this many estimated noise widths (default 0 = off, the
    * paper; 1.1 measured best on closed scans). The last pass fits positions
@@ -275,6 +293,7 @@ protected:
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
   int OverSurfaceVotes = 4;
+  int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;

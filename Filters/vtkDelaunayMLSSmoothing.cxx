@@ -86,6 +86,7 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   parameters.Mls.KeepNoiseWidths = this->KeepNoiseWidths;
   parameters.Mls.MaximumMoveNoiseWidths = this->MaximumMoveNoiseWidths;
   parameters.Mls.OverSurfaceVotes = this->OverSurfaceVotes;
+  parameters.Mls.LayerProbeVotes = this->LayerProbeVotes;
   parameters.Mls.MaximumResidualNoiseWidths = this->MaximumResidualNoiseWidths;
   parameters.Mls.MinimumSpreadSize = this->MinimumSpreadSize;
   parameters.Mls.RemoveFloatingPoints = this->RemoveFloatingPoints;
@@ -223,6 +224,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
   os << indent << "MaximumMoveNoiseWidths: " << this->MaximumMoveNoiseWidths << "\n";
   os << indent << "OverSurfaceVotes: " << this->OverSurfaceVotes << "\n";
+  os << indent << "LayerProbeVotes: " << this->LayerProbeVotes << "\n";
   os << indent << "MaximumResidualNoiseWidths: " << this->MaximumResidualNoiseWidths << "\n";
   os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
   os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";

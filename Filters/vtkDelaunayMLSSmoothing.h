@@ -26,7 +26,8 @@
  *    MaximumMoveNoiseWidths noise widths is an outlier too, and so is one
  *    that lay that far outside the oriented tangent planes of OverSurfaceVotes
  *    of its 16 nearest surface vertices, but not three times as far (a group
- *    floating over the surface).
+ *    floating over the surface), or as far off LayerProbeVotes vertices of a
+ *    denser sheet along its normal (a group that is a sheet of its own).
  *
  * The triangulation of the points is built once.
  *
@@ -197,8 +198,10 @@ public:
   ///@{
   /**
    * Leave out of the preliminary surface's sample the points of a sparse
-   * layer: those whose spacing (the median over their 8 nearest sample
-   * points) exceeds SparseLayerFactor times the 10th percentile of those
+   * layer: those whose spacing (the mean distance to their 5 nearest among
+   * all points, as a median over their 8 nearest sample points: the sample
+   * holds a larger share of a layer's points than of a sheet's) exceeds
+   * SparseLayerFactor times the 10th percentile of those
    * spacings within reach (the smaller of 6 spacings and 10 estimated noise
    * widths) but not within 4 noise widths, where the tails of a noisy band
    * lie (default 1.5, 0 = off, else >= 1). A group of outliers hovering a few
@@ -434,6 +437,23 @@ public:
 
   ///@{
   /**
+   * Drop, too, a kept point whose normal line passes, 3 to 12 local noise
+   * widths away on either side, within 2 widths of at least this many surface
+   * vertices of a denser sheet: each sees the point as far off its tangent
+   * plane as OverSurfaceVotes asks (on either side), and the point's spacing
+   * is 1.3 times theirs, 1.5 where the vertex faces away from it (default 3;
+   * 0 = off, the paper). In a dense cloud a clustered group becomes a sheet
+   * of the preliminary surface that shelters its own points from the test
+   * above; the surface beneath lies along their normals. The two faces of a
+   * thin part lie so too, but are equally dense. Needs what OverSurfaceVotes
+   * needs.
+   */
+  vtkSetClampMacro(LayerProbeVotes, int, 0, 64);
+  vtkGetMacro(LayerProbeVotes, int);
+  ///@}
+
+  ///@{
+  /**
    * Drop a kept point (to the outliers output) whose last fit leaves an RMS
    * residual above this many estimated noise widths (default 0 = off, the
    * paper; 1.1 measured best on closed scans). The last pass fits positions
@@ -555,6 +575,7 @@ protected:
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
   int OverSurfaceVotes = 4;
+  int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
   bool RemoveFloatingPoints = false;

@@ -69,8 +69,10 @@ public:
   ///@{
   /**
    * Leave out of the preliminary surface's sample the points of a sparse
-   * layer: those whose spacing (the median over their 8 nearest sample
-   * points) exceeds SparseLayerFactor times the 10th percentile of those
+   * layer: those whose spacing (the mean distance to their 5 nearest among
+   * all points, as a median over their 8 nearest sample points: the sample
+   * holds a larger share of a layer's points than of a sheet's) exceeds
+   * SparseLayerFactor times the 10th percentile of those
    * spacings within reach (the smaller of 6 spacings and 10 estimated noise
    * widths) but not within 4 noise widths, where the tails of a noisy band
    * lie (default 1.5, 0 = off, else >= 1). A group of outliers hovering a few

@@ -291,7 +291,9 @@ bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
 /**
  * Per sample point, 1 when it belongs to a sparse layer
  * (CoconeParameters::SparseLayerFactor). `spacing` is each sample point's
- * mean distance to its 5 nearest within the sample.
+ * mean distance to its 5 nearest among all points: the sample holds a larger
+ * share of a layer's points than of the sheet's (at 100K points 41-47 %
+ * against 10-30 %), which within the sample evens their spacings out.
  */
 std::vector<std::uint8_t> FindSparseLayer(const std::vector<Vec3>& samplePoints,
   const KdTree& tree,
@@ -590,7 +592,8 @@ bool FindCoconeCandidates(const std::vector<Vec3>& samplePoints,
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>& sample,
   const CoconeParameters& parameters,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress,
+  const std::vector<double>& cloudSpacing)
 {
   parameters.Validate();
   TriangleSurface surface;
@@ -653,9 +656,20 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
         : EstimateNoise(points, parameters.Threads).Noise;
       if (noise > 0.0)
       {
+        std::vector<double> measured;
+        if (cloudSpacing.size() != points.size())
+        {
+          measured = MeanNeighborDistances(points, 5, parameters.Threads);
+        }
+        const std::vector<double>& allSpacing = measured.empty() ? cloudSpacing : measured;
+        std::vector<double> sampleSpacing(sample.size());
+        for (std::size_t i = 0; i < sample.size(); ++i)
+        {
+          sampleSpacing[i] = allSpacing[sample[i]];
+        }
         layer = FindSparseLayer(samplePoints,
           tree,
-          spacing,
+          sampleSpacing,
           parameters.SparseLayerFactor,
           parameters.SparseLayerReachNoiseWidths * noise,
           SparseLayerNearNoiseWidths * noise,

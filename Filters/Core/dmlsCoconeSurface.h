@@ -62,7 +62,8 @@ struct CoconeParameters
   int SparseSampleNeighbors = 32;
   /**
    * Leave out, too, sample points of a sparse layer (0 = off): those whose
-   * spacing (the median over their 8 nearest sample points) exceeds this
+   * spacing (their mean distance to their 5 nearest among all points, as a
+   * median over their 8 nearest sample points) exceeds this
    * multiple of the 10th percentile of such spacings within reach, but not
    * within 4 noise widths (where the tails of a noisy band, sparse too, see
    * its middle). A group of outliers hovering a few noise widths over the
@@ -104,11 +105,17 @@ struct TriangleSurface
   WarningList Warnings;
 };
 
-/** Reconstruct from points[sample[i]]; indices of the result refer to `points`. */
+/**
+ * Reconstruct from points[sample[i]]; indices of the result refer to `points`.
+ * `cloudSpacing`, per point of `points`, is its mean distance to its 5 nearest
+ * among all of them (ClassifyBigBalls's MeanNeighborDistance), which the
+ * sparse-layer test reads; empty = measured here when that test runs.
+ */
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>& sample,
   const CoconeParameters& parameters,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {},
+  const std::vector<double>& cloudSpacing = {});
 
 /**
  * Give each triangle the vertex order whose normal agrees with the summed

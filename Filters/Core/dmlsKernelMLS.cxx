@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dmlsKernelMLS.h"
 
+#include "dmlsBigBallClassifier.h"
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
 
@@ -919,6 +920,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("OverSurfaceVotes must lie in [0, 16]");
   }
+  if (this->LayerProbeVotes < 0 || this->LayerProbeVotes > 64)
+  {
+    throw InvalidParameterError("LayerProbeVotes must lie in [0, 64]");
+  }
   if (!(this->KeepNoiseWidths >= 0.0 && this->KeepNoiseWidths <= 100.0))
   {
     throw InvalidParameterError("KeepNoiseWidths must lie in [0, 100]");
@@ -959,7 +964,8 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const std::vector<std::array<std::uint32_t, 3>>& triangles,
   const std::vector<Vec3>& insideDirection,
   const MlsParameters& parameters,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress,
+  const std::vector<double>& cloudSpacing)
 {
   parameters.Validate();
   const std::size_t n = points.size();
@@ -1360,12 +1366,12 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       }
     }
   };
-  // The over-surface test needs the sides, so the normals are oriented before
-  // the tests, among every kept point, and stay so.
-  bool overSurfaceTest = parameters.OverSurfaceVotes > 0 &&
+  // The over-surface test and the layer probe need the sides, so the normals
+  // are oriented before the tests, among every kept point, and stay so.
+  bool sideTests = (parameters.OverSurfaceVotes > 0 || parameters.LayerProbeVotes > 0) &&
     parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown && !insideDirection.empty();
   std::vector<std::uint8_t> flippedEarly;
-  if (overSurfaceTest)
+  if (sideTests)
   {
     std::vector<std::uint32_t> nodes;
     std::vector<Vec3> nodePositions;
@@ -1379,10 +1385,12 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       flippedEarly[nodes[a]] = flipped[a];
     }
     // Where the noise hides the sides (a blob, a needle), outside means nothing.
-    overSurfaceTest = MeasureUnresolvedNoise(
-                        nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads)
-                        .Share <= UnresolvedNoise::WarningShare;
+    sideTests = MeasureUnresolvedNoise(
+                  nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads)
+                  .Share <= UnresolvedNoise::WarningShare;
   }
+  const bool overSurfaceTest = sideTests && parameters.OverSurfaceVotes > 0;
+  const bool layerProbe = sideTests && parameters.LayerProbeVotes > 0;
   if (progress && !progress(0.9))
   {
     throw AbortedError();
@@ -1467,12 +1475,116 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     }
     return false;
   };
+  // The layer probe's spacing: the whole cloud's 5-nearest spacing, as a
+  // median over each surface vertex's spread (a point's own, when probed, is
+  // taken the same way on demand: few points reach that far).
+  std::vector<double> measuredSpacing;
+  if (layerProbe && cloudSpacing.size() != n)
+  {
+    measuredSpacing = MeanNeighborDistances(points, 5, parameters.Threads);
+  }
+  const std::vector<double>& allSpacing = measuredSpacing.empty() ? cloudSpacing : measuredSpacing;
+  std::vector<std::uint32_t> keptSlot;
+  std::vector<double> vertexSpacing;
+  auto spreadSpacing = [&](std::uint32_t i, std::vector<double>& values)
+  {
+    values.clear();
+    for (std::uint32_t j : spreads[keptSlot[i]])
+    {
+      values.push_back(allSpacing[j]);
+    }
+    return values.empty() ? allSpacing[i] : Median(values);
+  };
+  if (layerProbe)
+  {
+    keptSlot.assign(n, 0);
+    for (std::size_t k = 0; k < keptIndices.size(); ++k)
+    {
+      keptSlot[keptIndices[k]] = static_cast<std::uint32_t>(k);
+    }
+    vertexSpacing.assign(surfaceVertices.size(), 0.0);
+    ParallelFor(surfaceVertices.size(),
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
+      {
+        std::vector<double> values;
+        for (std::size_t a = begin; a < end; ++a)
+        {
+          vertexSpacing[a] = result.Kept[surfaceVertices[a]]
+            ? spreadSpacing(surfaceVertices[a], values)
+            : std::numeric_limits<double>::infinity();
+        }
+      },
+      {});
+  }
+  // Off the tangent plane of vertex v as votesOver asks, on either side.
+  auto offEitherSide = [&](std::uint32_t i, std::uint32_t v)
+  {
+    if (v == i || !hasNormal(v))
+    {
+      return false;
+    }
+    const Vec3 offset = points[i] - current[v];
+    const double height = std::abs(Dot(result.Normals[v], offset));
+    return height > overSurfaceLimit &&
+      height < MlsParameters::OverSurfaceHeightRange * overSurfaceLimit &&
+      Dot(offset, offset) <= 2.0 * height * height &&
+      std::abs(Dot(result.Normals[v], current[i] - current[v])) > 0.5 * overSurfaceLimit;
+  };
+  // The surface vertices near the point's normal line, a few widths away on
+  // either side, in one range query per side around the middle of the span.
+  auto nextToDenserSheet =
+    [&](std::uint32_t i, std::vector<KdTree::Index>& hits, std::vector<double>& values)
+  {
+    if (!hasNormal(i))
+    {
+      return false;
+    }
+    const double width = overSurfaceLimit / parameters.MaximumMoveNoiseWidths;
+    const double nearest = MlsParameters::LayerProbeNearWidths * width;
+    const double farthest = MlsParameters::OverSurfaceHeightRange * overSurfaceLimit;
+    const double lateral = MlsParameters::LayerProbeRadiusWidths * width;
+    const double half = 0.5 * (farthest - nearest);
+    double ownSpacing = -1.0;
+    for (double side : { -1.0, 1.0 })
+    {
+      const Vec3 along = side * result.Normals[i];
+      surfaceTree.WithinRadiusUnordered(current[i] + (0.5 * (nearest + farthest)) * along,
+        std::sqrt(half * half + lateral * lateral),
+        hits);
+      int votes = 0;
+      for (KdTree::Index h : hits)
+      {
+        const std::uint32_t v = surfaceVertices[h];
+        const Vec3 d = current[v] - current[i];
+        const double depth = Dot(d, along);
+        if (depth < nearest || depth > farthest || Dot(d, d) - depth * depth > lateral * lateral ||
+          !offEitherSide(i, v))
+        {
+          continue;
+        }
+        if (ownSpacing < 0.0)
+        {
+          ownSpacing = spreadSpacing(i, values);
+        }
+        const double ratio = votesOver(i, v) ? MlsParameters::LayerProbeDensityRatio
+                                             : MlsParameters::LayerProbeFacingAwayDensityRatio;
+        if (ownSpacing > ratio * vertexSpacing[h] && ++votes >= parameters.LayerProbeVotes)
+        {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
   std::vector<std::uint8_t> removed(keptIndices.size(), 0);
   ParallelFor(keptIndices.size(),
     parameters.Threads,
     [&](std::size_t begin, std::size_t end)
     {
       std::vector<std::pair<double, KdTree::Index>> nearestVertices;
+      std::vector<KdTree::Index> probeHits;
+      std::vector<double> probeValues;
       for (std::size_t k = begin; k < end; ++k)
       {
         const std::uint32_t i = keptIndices[k];
@@ -1510,7 +1622,10 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         }
         const bool overSurface =
           !movedTooFar && overSurfaceTest && floatsOverSurface(i, nearestVertices);
-        removed[k] = offItsFit || inThickLayer || movedTooFar || overSurface ? 1 : 0;
+        const bool besideDenserSheet = !movedTooFar && !overSurface && layerProbe &&
+          nextToDenserSheet(i, probeHits, probeValues);
+        removed[k] =
+          offItsFit || inThickLayer || movedTooFar || overSurface || besideDenserSheet ? 1 : 0;
       }
     },
     {});

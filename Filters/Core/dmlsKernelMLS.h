@@ -168,6 +168,29 @@ struct MlsParameters
   static constexpr int OverSurfaceNeighbors = 16;
   static constexpr double OverSurfaceHeightRange = 3.0;
   /**
+   * Drop, too, a kept point whose normal line passes, 3 to
+   * OverSurfaceHeightRange x MaximumMoveNoiseWidths local noise widths away on
+   * either side, within 2 widths of at least this many surface vertices of a
+   * denser sheet (0 = off): each sees the point's input position off its
+   * tangent plane as the over-surface test asks, on either side, and the
+   * point's spacing is LayerProbeDensityRatio times theirs
+   * (LayerProbeFacingAwayDensityRatio where the vertex faces away from it).
+   * Where the cloud is dense, a clustered group becomes a sheet of the
+   * preliminary surface whose points have only its own vertices nearest; the
+   * denser sheet beneath lies along their normals. The two faces of a thin
+   * part lie so too, but are equally dense. Where the group seals the gap
+   * under it, the labelling turns the surface beneath away from it, hence
+   * both sides and the stricter ratio there. The spacing is each point's
+   * mean distance to its 5 nearest over the whole cloud, its median over the
+   * point's spread. Needs what the over-surface test needs. Measured in the
+   * README.
+   */
+  int LayerProbeVotes = 3;
+  static constexpr double LayerProbeNearWidths = 3.0;
+  static constexpr double LayerProbeRadiusWidths = 2.0;
+  static constexpr double LayerProbeDensityRatio = 1.3;
+  static constexpr double LayerProbeFacingAwayDensityRatio = 1.5;
+  /**
    * Drop a kept point whose last fit leaves an RMS residual above this many
    * estimated noise widths (0 = off, the paper). The last pass fits the
    * positions the pass before smoothed, so a sheet of samples leaves a small
@@ -243,13 +266,17 @@ NoiseEstimate EstimateNoise(const std::vector<Vec3>& points, int threads = 0);
 
 /**
  * `triangles` index into `points`. `insideDirection` (per point, may be empty)
- * orients the normals outward where it is known.
+ * orients the normals outward where it is known. `cloudSpacing`, per point, is
+ * its mean distance to its 5 nearest among all of them (ClassifyBigBalls's
+ * MeanNeighborDistance), which the layer probe reads; empty = measured here
+ * when the probe runs.
  */
 MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   const std::vector<std::array<std::uint32_t, 3>>& triangles,
   const std::vector<Vec3>& insideDirection,
   const MlsParameters& parameters,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {},
+  const std::vector<double>& cloudSpacing = {});
 /**
  * The same plane + polynomial projection with Euclidean k-nearest-neighbour
  * spreads (the comparison of the paper: a k-NN kernel, no outlier removal).

@@ -119,9 +119,13 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   {
     cocone.NoiseWidth = mls.KnownNoise.Noise;
   }
+  // The classifier's spacing is the one the later stages read when it is the 5-nearest one.
+  const std::vector<double> noSpacing;
+  const std::vector<double>& cloudSpacing =
+    parameters.Classifier.KNeighbors == 5 ? result.Balls.MeanNeighborDistance : noSpacing;
   result.Sample = SelectSample(result.Balls, parameters.Side, result.Source, result.Warnings);
-  result.Surface =
-    ReconstructCoconeSurface(points, result.Sample, cocone, SubRange(progress, 0.45, 0.7));
+  result.Surface = ReconstructCoconeSurface(
+    points, result.Sample, cocone, SubRange(progress, 0.45, 0.7), cloudSpacing);
   result.Times.SurfaceSeconds = SecondsSince(start);
   Append(result.Warnings, result.Surface.Warnings);
 
@@ -130,7 +134,8 @@ SmoothingResult SmoothPointCloud(const double* xyz,
     result.Surface.Triangles,
     result.Balls.InsideDirection,
     mls,
-    SubRange(progress, 0.7, 1.0));
+    SubRange(progress, 0.7, 1.0),
+    cloudSpacing);
   // The surface faces the way the oriented normals do (edges only fed the kernel).
   OrientTriangles(result.Surface.Triangles, points, result.Smoothed.Normals);
   result.Times.SmoothingSeconds = SecondsSince(start);

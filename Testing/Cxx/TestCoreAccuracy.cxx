@@ -356,11 +356,11 @@ int main(int argc, char* argv[])
     noOverSurface.Mls.OverSurfaceVotes = 0;
     const Measure under = RunDelaunayMLS(truth, clustered, noOverSurface);
     PrintComparison(model + ": clustered outliers, over-surface test", kept, under);
-    // Measured (15K): clustered surviving 7.3 % / 2.7 % against 54 % / 16 %
-    // without (0.14x / 0.17x; 0.26x / 0.29x with the smoothed heights alone, 4
-    // local noise widths and 5 votes; 0.36x / 0.42x against the 128-point
-    // noise), ratio 0.459 / 0.426 against 0.643 / 0.480 (0.71x / 0.89x), no
-    // true point lost (triceratops / bunny00).
+    // Measured (15K): clustered surviving 8.0 % / 3.3 % against 45 % / 32 %
+    // without (0.18x / 0.10x; 0.14x / 0.17x before the sparse-layer test read
+    // the whole cloud's spacing, 0.26x / 0.29x with the smoothed heights alone,
+    // 4 local noise widths and 5 votes), ratio 0.458 / 0.442 against 0.612 /
+    // 0.565 (0.75x / 0.78x), no true point lost (triceratops / bunny00).
     CheckRelative(kept.ClusteredSurviving,
       under.ClusteredSurviving,
       0.25,
@@ -404,23 +404,25 @@ int main(int argc, char* argv[])
     // about two spacings): the noise band's tails reach past the spread radius
     // of their surface vertex. The keep margin of a few estimated noise widths
     // holds them; the spread radius alone (the paper) loses them. Measured:
-    // 0.26 % lost with the margin (0.08 % before the move test), 0.61 % without;
-    // ratio 0.451 / 0.447 (the kept tails are the input's worst points).
+    // 0.16 % lost with the margin, 0.34 % without; ratio 0.446 / 0.443 (the
+    // kept tails are the input's worst points).
     const dmlsbench::GroundTruth truth(folder + "/elephant.off");
     dmlsbench::CaseSpec spec = Spec(60000, 0.01, 3);
     const dmlsbench::NoisyCase thick = truth.Make(spec);
-    // The over-surface test is off in both: it removes tails of its own here.
+    // The over-surface test and the layer probe are off in both: they remove
+    // tails of their own here.
     dmls::PipelineParameters withMargin = Parameters(0),
                              withoutMargin = Parameters(0, false, false);
     withMargin.Mls.OverSurfaceVotes = withoutMargin.Mls.OverSurfaceVotes = 0;
+    withMargin.Mls.LayerProbeVotes = withoutMargin.Mls.LayerProbeVotes = 0;
     const Measure margin = RunDelaunayMLS(truth, thick, withMargin);
     const Measure bare = RunDelaunayMLS(truth, thick, withoutMargin);
     const Measure defaults = RunDelaunayMLS(truth, thick, Parameters(0));
     std::printf("elephant 60K, sigma 1 %%, defaults: true points lost %.4f, ratio %.3f\n",
       defaults.TrueLost,
       defaults.Ratio);
-    // Measured: 0.46 % (0.26 % without the over-surface test, 0.37 % with it
-    // on the smoothed heights alone).
+    // Measured: 0.23 % (0.46 % before the sparse-layer test read the whole
+    // cloud's spacing).
     Check(defaults.TrueLost <= 0.006,
       "elephant 60K sigma 1 %: true points lost, defaults",
       defaults.TrueLost,
@@ -438,6 +440,34 @@ int main(int argc, char* argv[])
       0.5,
       "elephant 60K sigma 1 %: lost with the margin / without");
     Check(margin.Ratio <= 0.55, "elephant 60K sigma 1 %: RMS ratio", margin.Ratio, 0.55);
+  }
+  {
+    // A clustered group where the points are dense against the noise
+    // (fandisk, 20K points at sigma = 1 %: the noise 1.5 spacings thick, as at
+    // 100K and 0.5 %) becomes a sheet of the preliminary surface, and its
+    // points have only its own vertices nearest: the over-surface test cannot
+    // see it. The layer probe finds the denser sheet under it along their
+    // normals.
+    const dmlsbench::GroundTruth truth(folder + "/fandisk.off");
+    dmlsbench::CaseSpec spec = Spec(20000, 0.01, 1);
+    spec.UniformOutliers = 0.02;
+    spec.ClusteredOutliers = 0.01;
+    const dmlsbench::NoisyCase dense = truth.Make(spec);
+    const Measure probed = RunDelaunayMLS(truth, dense, Parameters(0));
+    dmls::PipelineParameters noProbe = Parameters(0);
+    noProbe.Mls.LayerProbeVotes = 0;
+    const Measure unprobed = RunDelaunayMLS(truth, dense, noProbe);
+    PrintComparison("fandisk 20K sigma 1 %: clustered outliers, layer probe", probed, unprobed);
+    CheckRelative(probed.ClusteredSurviving,
+      unprobed.ClusteredSurviving,
+      0.75,
+      "fandisk 20K sigma 1 %: clustered surviving, layer probe / without");
+    CheckRelative(
+      probed.Ratio, unprobed.Ratio, 0.9, "fandisk 20K sigma 1 %: RMS ratio, layer probe / without");
+    Check(probed.TrueLost <= 0.003,
+      "fandisk 20K sigma 1 %: layer probe, true points lost",
+      probed.TrueLost,
+      0.003);
   }
   {
     // Thin parts at low noise (bunny00's ears, sigma = 0.25 %, a third of the
