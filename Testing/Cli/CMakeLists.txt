@@ -288,9 +288,10 @@ delaunaymls_cli_test(cloud.warning-one-line ARGS "${_cli_data}/plane.xyz" -o out
 # dropping every small piece removed 1,822, 8 %). The sparse-layer test takes
 # 76 more, vegetation and walls 1.5 times sparser than the ground or roof
 # within 10 noise widths of them: 245 removed, 98.9 % kept. With the
-# defaults of ae4f29b 268 go (98.8 % kept): 176 without the sparse-layer test,
-# 267 without the over-surface test (the vegetation stands higher over the
-# ground than the 12 local noise widths that test asks).
+# defaults of ed59f5b 259 go (98.8 % kept): 178 without the sparse-layer test,
+# 257 without the over-surface test (the vegetation stands higher over the
+# ground than the 12 local noise widths that test asks), 259 without the
+# layer probe.
 
 set(_cli_aerial "${DELAUNAYMLS_TEST_DATA}/meshes/b9.ply")
 if (EXISTS "${_cli_aerial}")

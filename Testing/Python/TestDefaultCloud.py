@@ -30,14 +30,14 @@ import numpy as np  # noqa: E402
 from delaunaymls import vtkDelaunayMLSSmoothing  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
-# Measured (default parameters): 1 of 30000 surface points removed,
-# 484 of 600 uniform outliers (80.7%), 299 of 300 clustered outliers.
+# Measured (default parameters): 2 of 30000 surface points removed,
+# 483 of 600 uniform outliers (80.5%), 300 of 300 clustered outliers.
 # The uniform bound guards the measured level with a margin; the method aims
 # higher (the sphere test asks 75%).
 MAX_SURFACE_REMOVED = 0.01
 MIN_UNIFORM_REMOVED = 2.0 / 3.0
-# Measured: 5,882 of 92,071 edges (6.4 %) on the boundary; 12,958 of 89,546
-# (14.5 %) with MaximumHoleEdges 0.
+# Measured: 5,893 of 92,048 edges (6.4 %) on the boundary; 12,823 of 89,552
+# (14.3 %) with MaximumHoleEdges 0.
 MAX_BOUNDARY_SHARE = 0.08
 KINDS = ("surface", "uniform outlier", "clustered outlier")
 
