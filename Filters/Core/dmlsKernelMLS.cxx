@@ -1433,19 +1433,26 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   // above than beside it (a plane's sag over a curved surface grows sideways,
   // a floating point's height does not); its smoothed position still lies
   // half the limit out, since the fit pulls a layer toward the sheet beneath.
-  auto votesOver = [&](std::uint32_t i, std::uint32_t v)
+  // sideOf is +1 when vertex v sees point i so outside its plane, -1 so inside
+  // (the layer probe asks both), 0 otherwise.
+  auto sideOf = [&](std::uint32_t i, std::uint32_t v)
   {
     if (v == i || !hasNormal(v))
     {
-      return false;
+      return 0;
     }
     const Vec3 offset = points[i] - current[v];
-    const double height = Dot(result.Normals[v], offset);
+    const double signedHeight = Dot(result.Normals[v], offset);
+    const double side = signedHeight < 0.0 ? -1.0 : 1.0;
+    const double height = side * signedHeight;
     return height > overSurfaceLimit &&
-      height < MlsParameters::OverSurfaceHeightRange * overSurfaceLimit &&
-      Dot(offset, offset) <= 2.0 * height * height &&
-      Dot(result.Normals[v], current[i] - current[v]) > 0.5 * overSurfaceLimit;
+        height < MlsParameters::OverSurfaceHeightRange * overSurfaceLimit &&
+        Dot(offset, offset) <= 2.0 * height * height &&
+        side * Dot(result.Normals[v], current[i] - current[v]) > 0.5 * overSurfaceLimit
+      ? static_cast<int>(side)
+      : 0;
   };
+  auto votesOver = [&](std::uint32_t i, std::uint32_t v) { return sideOf(i, v) > 0; };
   // The neighbours of the point's nearest surface vertex screen first (half
   // the votes among them); only the few points that pass search their own.
   auto floatsOverSurface =
@@ -1517,20 +1524,6 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       },
       {});
   }
-  // Off the tangent plane of vertex v as votesOver asks, on either side.
-  auto offEitherSide = [&](std::uint32_t i, std::uint32_t v)
-  {
-    if (v == i || !hasNormal(v))
-    {
-      return false;
-    }
-    const Vec3 offset = points[i] - current[v];
-    const double height = std::abs(Dot(result.Normals[v], offset));
-    return height > overSurfaceLimit &&
-      height < MlsParameters::OverSurfaceHeightRange * overSurfaceLimit &&
-      Dot(offset, offset) <= 2.0 * height * height &&
-      std::abs(Dot(result.Normals[v], current[i] - current[v])) > 0.5 * overSurfaceLimit;
-  };
   // The surface vertices near the point's normal line, a few widths away on
   // either side, in one range query per side around the middle of the span.
   auto nextToDenserSheet =
@@ -1546,9 +1539,9 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     const double lateral = MlsParameters::LayerProbeRadiusWidths * width;
     const double half = 0.5 * (farthest - nearest);
     double ownSpacing = -1.0;
-    for (double side : { -1.0, 1.0 })
+    for (double way : { -1.0, 1.0 })
     {
-      const Vec3 along = side * result.Normals[i];
+      const Vec3 along = way * result.Normals[i];
       surfaceTree.WithinRadiusUnordered(current[i] + (0.5 * (nearest + farthest)) * along,
         std::sqrt(half * half + lateral * lateral),
         hits);
@@ -1558,8 +1551,11 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         const std::uint32_t v = surfaceVertices[h];
         const Vec3 d = current[v] - current[i];
         const double depth = Dot(d, along);
-        if (depth < nearest || depth > farthest || Dot(d, d) - depth * depth > lateral * lateral ||
-          !offEitherSide(i, v))
+        const int side =
+          depth < nearest || depth > farthest || Dot(d, d) - depth * depth > lateral * lateral
+          ? 0
+          : sideOf(i, v);
+        if (side == 0)
         {
           continue;
         }
@@ -1567,8 +1563,8 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         {
           ownSpacing = spreadSpacing(i, values);
         }
-        const double ratio = votesOver(i, v) ? MlsParameters::LayerProbeDensityRatio
-                                             : MlsParameters::LayerProbeFacingAwayDensityRatio;
+        const double ratio = side > 0 ? MlsParameters::LayerProbeDensityRatio
+                                      : MlsParameters::LayerProbeFacingAwayDensityRatio;
         if (ownSpacing > ratio * vertexSpacing[h] && ++votes >= parameters.LayerProbeVotes)
         {
           return true;
