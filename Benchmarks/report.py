@@ -513,6 +513,72 @@ def scan_table(rows):
     return lines
 
 
+def dense_measured(rows):
+    """The measured runs of the dense part, by model and method."""
+    return {(r["model"], r["method"]): r for r in rows
+            if r["status"] == "ok" and r["ratio"] is not None}
+
+
+def dense_bullet(rows):
+    """DelaunayMLS's medians at 100K points with outliers, against the peers' medians."""
+    runs = dense_measured(rows)
+    ours = [r for (m, method), r in runs.items() if method == "dmls"]
+    if not ours:
+        return []
+    peers = sorted({(r["family"], r["parameter"], method) for (m, method), r in runs.items()
+                    if method not in ("dmls", "delaunay")})
+    text = ("- **Dense clouds** (%s points, σ = 0.5 %%, 2 %% uniform + 1 %% clustered outliers, "
+            "%d models): DelaunayMLS ratio median %s (range %s–%s), clustered surviving median "
+            "%s (range %s–%s), uniform surviving %s, true points lost at most %s" % (
+                "{:,}".format(int(ours[0]["samples"])), len(ours),
+                fmt(median([r["ratio"] for r in ours])), fmt(min(r["ratio"] for r in ours)),
+                fmt(max(r["ratio"] for r in ours)),
+                pct(median([r["clustered_surviving"] for r in ours]), 0),
+                pct(min(r["clustered_surviving"] for r in ours), 0),
+                pct(max(r["clustered_surviving"] for r in ours), 0),
+                pct(median([r["uniform_surviving"] for r in ours]), 0),
+                pct(worst([r["true_lost"] for r in ours]), 2)))
+    others = []
+    for family, parameter, method in peers:
+        theirs = [r for (m, me), r in runs.items() if me == method]
+        others.append("%s %s %s (lost %s)" % (family, parameter,
+                                              fmt(median([r["ratio"] for r in theirs])),
+                                              pct(median([r["true_lost"] for r in theirs]))))
+    if others:
+        text += "; the peers at their defaults, median ratio: " + ", ".join(others)
+    return [text + "."]
+
+
+def dense_table(rows):
+    runs = dense_measured(rows)
+    models = sorted({m for m, method in runs if method == "dmls"})
+    methods = [method for method in ("dmls", "sor+jet24", "pcl-mls-r3", "pcl-sor+mls-r3")
+               if any((m, method) in runs for m in models)]
+    if not models:
+        return []
+    header = "| model | " + " | ".join("%s %s ratio (clustered, lost)" % (
+        runs[next((m, method) for m in models if (m, method) in runs)]["family"],
+        runs[next((m, method) for m in models if (m, method) in runs)]["parameter"])
+        for method in methods) + " | DelaunayMLS s (× Delaunay) |"
+    lines = [header, "|" + "---|" * (len(methods) + 2)]
+    for model in models:
+        cells = []
+        for method in methods:
+            r = runs.get((model, method))
+            cells.append("–" if r is None else "%s (%s, %s)" % (
+                fmt(r["ratio"]), pct(r["clustered_surviving"], 0), pct(r["true_lost"])))
+        ours, yard = runs.get((model, "dmls")), [r for r in rows if r["model"] == model and
+                                                 r["method"] == "delaunay" and
+                                                 r["status"] == "ok"]
+        seconds = "–"
+        if ours and ours["seconds"] is not None:
+            seconds = fmt(ours["seconds"], 1)
+            if yard and yard[0]["seconds"]:
+                seconds += " (%s)" % fmt(ours["seconds"] / yard[0]["seconds"], 1)
+        lines.append("| %s | %s | %s |" % (model, " | ".join(cells), seconds))
+    return lines
+
+
 def plain(axis):
     """Log axes labelled 0.5, 1, 2 instead of powers of ten."""
     import matplotlib.ticker as ticker
@@ -689,6 +755,7 @@ def write(output, quick=False, readme=None):
     scaling = load(os.path.join(output, "scaling.tsv"))
     sweep = load(os.path.join(output, "sweep.tsv"))
     scan = load(os.path.join(output, "scan.tsv"))
+    dense = load(os.path.join(output, "dense.tsv"))
     machine = load_machine(os.path.join(output, "machine.tsv"))
     cases = group_cases(grid)
     families = families_in(grid)
@@ -744,6 +811,7 @@ def write(output, quick=False, readme=None):
             text.append("- **Time**: DelaunayMLS takes %s× (median, range %s–%s) the time of one "
                         "CGAL Delaunay triangulation of the same input in the grid." % (
                             fmt(median(ratios), 1), fmt(min(ratios), 1), fmt(max(ratios), 1)))
+        text += dense_bullet(dense)
         text += scaling_bullet(scaling)
         text += scan_bullet(scan)
         text.append("")
@@ -784,6 +852,18 @@ def write(output, quick=False, readme=None):
         text.append("")
         text += per_method_table(grid, cases)
         text.append("")
+    table = dense_table(dense)
+    if table:
+        text.append("## Dense clouds with outliers")
+        text.append("")
+        text.append("The grid's models at %s points, σ = 0.5 %% of the diagonal, 2 %% uniform "
+                    "+ 1 %% clustered outliers, one run each: DelaunayMLS against the defaults "
+                    "of the peers that remove outliers (and PCL MLS). At 100,000 points the "
+                    "noise is about 1.5 mean spacings thick; there a clustered group becomes a "
+                    "sheet of the preliminary surface." % "{:,}".format(int(dense[0]["samples"])))
+        text.append("")
+        text += table
+        text.append("")
     if scaling:
         text.append("## Time, memory and accuracy against size")
         text.append("")
@@ -816,7 +896,7 @@ def write(output, quick=False, readme=None):
         text.append("")
         text += scan_table(scan)
         text.append("")
-    failed = [r for r in grid + scaling + sweep + scan if r["status"] != "ok"]
+    failed = [r for r in grid + dense + scaling + sweep + scan if r["status"] != "ok"]
     if failed:
         text.append("## Failed runs")
         text.append("")
@@ -847,4 +927,4 @@ def write(output, quick=False, readme=None):
             new = old[:old.index(BEGIN) + len(BEGIN)] + "\n" + body + "\n" + old[old.index(END):]
             with open(readme, "w") as f:
                 f.write(new)
-    return len(grid) + len(scaling) + len(sweep) + len(scan)
+    return len(grid) + len(dense) + len(scaling) + len(sweep) + len(scan)

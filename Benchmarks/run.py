@@ -6,10 +6,12 @@
     /usr/bin/python3 Benchmarks/run.py            full run (about 30 minutes on 2 cores)
     /usr/bin/python3 Benchmarks/run.py --quick    smoke test (a couple of small cases)
 
-Set-up (Benchmarks/setup.sh), then four parts, every method in a process of
+Set-up (Benchmarks/setup.sh), then five parts, every method in a process of
 its own (time measured inside, peak memory from the kernel's rusage):
   grid     6 ground-truth models x 3 noise levels x {no outliers, 2 % uniform +
            1 % clustered}, every peer at every parameter value;
+  dense    the same 6 models at 100K points (the noise 1.5 spacings thick) with
+           outliers, DelaunayMLS against the outlier-removing peers' defaults;
   scaling  one model at 25K .. 1M points, median time of several runs;
   sweep    PCL's search radius over a wider range on two models;
   scan     a raw range scan without ground truth (kept points, displacement).
@@ -419,8 +421,8 @@ def main():
     parser.add_argument("--output", help="folder for the tables, report and plots")
     parser.add_argument("--report-only", action="store_true",
                         help="rewrite report and plots from the tables in the output folder")
-    parser.add_argument("--parts", default="grid,scaling,sweep,scan",
-                        help="comma-separated subset of grid,scaling,sweep,scan")
+    parser.add_argument("--parts", default="grid,dense,scaling,sweep,scan",
+                        help="comma-separated subset of grid,dense,scaling,sweep,scan")
     parser.add_argument("--models", help="comma-separated subset of the grid's models")
     parser.add_argument("--no-build", action="store_true",
                         help="use the build tree's dmls_benchmark as it is")
@@ -466,6 +468,7 @@ def main():
         sweep = dict(models=["fandisk"], radii=[1.5, 8], noises=[0.005],
                      outliers=[(0.0, 0.0)])
         scan_methods = ["dmls", "jet24", "pcl-mls-r3"]
+        dense = dict(samples=10000, methods=["dmls", "sor+jet24"])
     else:
         grid_models = list(MODELS)
         grid = dict(samples=20000, noises=[0.0025, 0.005, 0.01],
@@ -478,6 +481,8 @@ def main():
                      noises=[0.0025, 0.005, 0.01], outliers=[(0.0, 0.0)])
         scan_methods = ["dmls", "knn20", "jet24", "sor+jet24", "bilateral40", "bilateral120",
                         "pcl-mls-r3", "pcl-sor+mls-r3"]
+        dense = dict(samples=100000,
+                     methods=["dmls", "delaunay", "sor+jet24", "pcl-mls-r3", "pcl-sor+mls-r3"])
     if args.models:
         grid_models = [m for m in args.models.split(",") if m in MODELS]
         sweep["models"] = [m for m in sweep["models"] if m in grid_models]
@@ -494,6 +499,13 @@ def main():
                     print("grid: %s noise %g outliers %g+%g done (%.0f s)" %
                           (model, noise, uniform, clustered, time.monotonic() - start),
                           flush=True)
+    if "dense" in parts:
+        rows = []
+        for model in grid_models:
+            rows += run_case(runner, "dense", model, MODELS[model], dense["samples"], 0.005,
+                             0.02, 0.01, seed, dense["methods"])
+            write_tsv(os.path.join(output, "dense.tsv"), rows)
+            print("dense: %s done (%.0f s)" % (model, time.monotonic() - start), flush=True)
     if "scaling" in parts:
         rows = []
         for size in scaling["sizes"]:
@@ -527,7 +539,7 @@ def main():
                  "grid_samples": grid["samples"], "scaling_model": scaling["model"],
                  "failures": len(runner.failures)})
     machine_path = os.path.join(output, "machine.tsv")
-    if parts != {"grid", "scaling", "sweep", "scan"} and os.path.exists(machine_path):
+    if parts != {"grid", "dense", "scaling", "sweep", "scan"} and os.path.exists(machine_path):
         # A partial run keeps the description of the last full one.
         machine_path = os.path.join(work, "machine.tsv")
     with open(machine_path, "w") as f:

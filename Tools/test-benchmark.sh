@@ -22,7 +22,7 @@ rm -rf "$out"
 /usr/bin/python3 - "$out" "$root/../shared/data/bun000.ply" <<'EOF'
 import csv, os, sys
 out, scan = sys.argv[1], sys.argv[2]
-wanted = {"grid.tsv": 1, "scaling.tsv": 1, "sweep.tsv": 1, "scan.tsv": int(os.path.exists(scan))}
+wanted = {"grid.tsv": 1, "dense.tsv": 1, "scaling.tsv": 1, "sweep.tsv": 1, "scan.tsv": int(os.path.exists(scan))}
 failed = False
 for name, needed in wanted.items():
     path = os.path.join(out, name)
