@@ -3,7 +3,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 """DelaunayMLS against the peers a user would pick instead, in one command.
 
-    /usr/bin/python3 Benchmarks/run.py            full run (about 30 minutes on 2 cores)
+    /usr/bin/python3 Benchmarks/run.py            full run (about 10 minutes on 2 cores)
     /usr/bin/python3 Benchmarks/run.py --quick    smoke test (a couple of small cases)
 
 Set-up (Benchmarks/setup.sh), then five parts, every method in a process of
