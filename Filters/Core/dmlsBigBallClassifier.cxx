@@ -69,6 +69,19 @@ std::vector<double> MeanNeighborDistances(const std::vector<Vec3>& points,
   return MeanNeighborDistances(KdTree(points, threads), points, k, threads, progress);
 }
 
+const std::vector<double>& CloudSpacing(const std::vector<Vec3>& points,
+  const std::vector<double>& given,
+  int threads,
+  std::vector<double>& storage)
+{
+  if (given.size() == points.size())
+  {
+    return given;
+  }
+  storage = MeanNeighborDistances(points, CloudSpacingNeighbors, threads);
+  return storage;
+}
+
 std::vector<double> MeanNeighborDistances(const KdTree& tree,
   const std::vector<Vec3>& points,
   int k,

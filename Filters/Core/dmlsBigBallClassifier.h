@@ -115,6 +115,18 @@ std::vector<double> MeanNeighborDistances(const KdTree& tree,
   int k,
   int threads,
   const ProgressCallback& progress = {});
+
+/** The neighbours of the whole cloud's spacing that the later stages' layer tests read. */
+constexpr int CloudSpacingNeighbors = 5;
+/**
+ * `given` when it holds one spacing per point (the classifier's, with
+ * CloudSpacingNeighbors), else that spacing measured into `storage`; the
+ * result refers to one of the two.
+ */
+const std::vector<double>& CloudSpacing(const std::vector<Vec3>& points,
+  const std::vector<double>& given,
+  int threads,
+  std::vector<double>& storage);
 } // namespace dmls
 
 #endif

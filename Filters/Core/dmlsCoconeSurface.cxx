@@ -657,11 +657,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
       if (noise > 0.0)
       {
         std::vector<double> measured;
-        if (cloudSpacing.size() != points.size())
-        {
-          measured = MeanNeighborDistances(points, 5, parameters.Threads);
-        }
-        const std::vector<double>& allSpacing = measured.empty() ? cloudSpacing : measured;
+        const std::vector<double>& allSpacing =
+          CloudSpacing(points, cloudSpacing, parameters.Threads, measured);
         std::vector<double> sampleSpacing(sample.size());
         for (std::size_t i = 0; i < sample.size(); ++i)
         {

@@ -1486,11 +1486,9 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   // median over each surface vertex's spread (a point's own, when probed, is
   // taken the same way on demand: few points reach that far).
   std::vector<double> measuredSpacing;
-  if (layerProbe && cloudSpacing.size() != n)
-  {
-    measuredSpacing = MeanNeighborDistances(points, 5, parameters.Threads);
-  }
-  const std::vector<double>& allSpacing = measuredSpacing.empty() ? cloudSpacing : measuredSpacing;
+  const std::vector<double>& allSpacing = layerProbe
+    ? CloudSpacing(points, cloudSpacing, parameters.Threads, measuredSpacing)
+    : cloudSpacing;
   std::vector<std::uint32_t> keptSlot;
   std::vector<double> vertexSpacing;
   auto spreadSpacing = [&](std::uint32_t i, std::vector<double>& values)

@@ -119,10 +119,11 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   {
     cocone.NoiseWidth = mls.KnownNoise.Noise;
   }
-  // The classifier's spacing is the one the later stages read when it is the 5-nearest one.
+  // The classifier's spacing is the one the later stages read when it counts as many neighbours.
   const std::vector<double> noSpacing;
   const std::vector<double>& cloudSpacing =
-    parameters.Classifier.KNeighbors == 5 ? result.Balls.MeanNeighborDistance : noSpacing;
+    parameters.Classifier.KNeighbors == CloudSpacingNeighbors ? result.Balls.MeanNeighborDistance
+                                                              : noSpacing;
   result.Sample = SelectSample(result.Balls, parameters.Side, result.Source, result.Warnings);
   result.Surface = ReconstructCoconeSurface(
     points, result.Sample, cocone, SubRange(progress, 0.45, 0.7), cloudSpacing);
