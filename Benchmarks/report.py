@@ -552,30 +552,26 @@ def dense_bullet(rows):
 def dense_table(rows):
     runs = dense_measured(rows)
     models = sorted({m for m, method in runs if method == "dmls"})
-    methods = [method for method in ("dmls", "sor+jet24", "pcl-mls-r3", "pcl-sor+mls-r3")
-               if any((m, method) in runs for m in models)]
     if not models:
         return []
-    header = "| model | " + " | ".join("%s %s ratio (clustered, lost)" % (
-        runs[next((m, method) for m in models if (m, method) in runs)]["family"],
-        runs[next((m, method) for m in models if (m, method) in runs)]["parameter"])
-        for method in methods) + " | DelaunayMLS s (× Delaunay) |"
-    lines = [header, "|" + "---|" * (len(methods) + 2)]
+    # DelaunayMLS first, then the peers in the order they ran; each labelled by family and parameter.
+    label = {method: "%s %s" % (r["family"], r["parameter"]) for (m, method), r in runs.items()}
+    methods = ["dmls"] + [m for m in label if m not in ("dmls", "delaunay")]
+    yard = {r["model"]: r["seconds"] for r in rows
+            if r["method"] == "delaunay" and r["status"] == "ok" and r["seconds"]}
+    lines = ["| model | " + " | ".join("%s ratio (clustered, lost)" % label[method]
+                                     for method in methods) + " | DelaunayMLS s (× Delaunay) |",
+             "|" + "---|" * (len(methods) + 2)]
     for model in models:
         cells = []
         for method in methods:
             r = runs.get((model, method))
             cells.append("–" if r is None else "%s (%s, %s)" % (
                 fmt(r["ratio"]), pct(r["clustered_surviving"], 0), pct(r["true_lost"])))
-        ours, yard = runs.get((model, "dmls")), [r for r in rows if r["model"] == model and
-                                                 r["method"] == "delaunay" and
-                                                 r["status"] == "ok"]
-        seconds = "–"
-        if ours and ours["seconds"] is not None:
-            seconds = fmt(ours["seconds"], 1)
-            if yard and yard[0]["seconds"]:
-                seconds += " (%s)" % fmt(ours["seconds"] / yard[0]["seconds"], 1)
-        lines.append("| %s | %s | %s |" % (model, " | ".join(cells), seconds))
+        seconds = runs[(model, "dmls")]["seconds"]
+        time_cell = "–" if seconds is None else fmt(seconds, 1) + (
+            " (%s)" % fmt(seconds / yard[model], 1) if model in yard else "")
+        lines.append("| %s | %s | %s |" % (model, " | ".join(cells), time_cell))
     return lines
 
 
