@@ -35,62 +35,87 @@ struct Fit
 };
 
 /**
+ * Counts of `values` in 64 bins numbered down from the largest value, the last
+ * bin taking every value beyond; `binOf` maps a value to its bin. Returns
+ * whether the bins from 0 down to the one holding the `from`-th smallest value
+ * are all occupied; false when that value lies beyond the 64 bins. Values
+ * above the `from`-th smallest occupy no lower bin than it, so the answer
+ * needs no partition of the values.
+ */
+template<typename BinOf>
+bool BinsFilledDownTo(const std::vector<double>& values, std::size_t from, BinOf binOf)
+{
+  constexpr int bins = 64;
+  std::array<std::uint32_t, bins + 1> count{};
+  for (double x : values)
+  {
+    ++count[static_cast<std::size_t>(std::min(binOf(x), bins))];
+  }
+  // The `from`-th smallest is the (size - from)-th largest.
+  const std::size_t wanted = values.size() - from;
+  std::size_t seen = 0;
+  for (int bin = 0; bin < bins; ++bin)
+  {
+    if (count[static_cast<std::size_t>(bin)] == 0)
+    {
+      return false;
+    }
+    seen += count[static_cast<std::size_t>(bin)];
+    if (seen >= wanted)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/**
  * Whether the values from the `from`-th smallest up, in increasing order, may
  * hold two neighbours more than a factor 2 apart; false is exact, true may be
  * a false alarm. Such a pair spans an empty half-octave bin of the squares
  * (their binary exponents differ by at least 2 with nothing between), so a
  * run of occupied bins rules it out in linear time, without the sort.
- * Reorders `values` (a partition at `from`).
  */
-bool MayHoldRatioTwoGap(std::vector<double>& values, std::size_t from)
+bool MayHoldRatioTwoGap(const std::vector<double>& values, std::size_t from)
 {
-  std::nth_element(
-    values.begin(), values.begin() + static_cast<std::ptrdiff_t>(from), values.end());
   auto exponent = [](double x)
   {
     std::uint64_t bits;
     std::memcpy(&bits, &x, sizeof bits);
     return static_cast<int>((bits >> 52) & 0x7ff);
   };
-  const double lowest = values[from];
-  if (!(lowest * lowest >= std::numeric_limits<double>::min()))
+  const double largest = *std::max_element(values.begin(), values.end());
+  if (!(largest * largest >= std::numeric_limits<double>::min()))
   {
     return true; // zero or subnormal squares: no exponent bins
   }
-  const int base = exponent(lowest * lowest);
-  std::uint64_t occupied = 0;
-  for (std::size_t t = from; t < values.size(); ++t)
-  {
-    const int bin = exponent(values[t] * values[t]) - base;
-    if (bin >= 64)
+  const int top = exponent(largest * largest);
+  return !BinsFilledDownTo(values,
+    from,
+    [&](double x)
     {
-      return true;
-    }
-    occupied |= std::uint64_t(1) << bin;
-  }
-  // Bins 0 .. highest all occupied <=> occupied + 1 is a power of two.
-  return (occupied & (occupied + 1)) != 0;
+      // Subnormal squares have no exponent bin of their own.
+      return x * x >= std::numeric_limits<double>::min() ? top - exponent(x * x)
+                                                         : std::numeric_limits<int>::max();
+    });
 }
 
 /**
- * Whether the values from the `from`-th smallest up (already partitioned at
- * `from`) may hold two neighbours, in increasing order, more than `gap` apart;
- * false is exact. Such a pair leaves a bin of width gap / 2 empty between them.
+ * Whether the values from the `from`-th smallest up, in increasing order, may
+ * hold two neighbours more than `gap` apart; false is exact. Such a pair
+ * leaves a bin of width gap / 2 empty between them.
  */
 bool MayHoldGapWiderThan(const std::vector<double>& values, std::size_t from, double gap)
 {
-  const double lowest = values[from], width = 0.5 * gap;
-  std::uint64_t occupied = 0;
-  for (std::size_t t = from; t < values.size(); ++t)
-  {
-    const double bin = (values[t] - lowest) / width;
-    if (!(bin < 64.0))
+  const double largest = *std::max_element(values.begin(), values.end());
+  const double width = 0.5 * gap;
+  return !BinsFilledDownTo(values,
+    from,
+    [&](double x)
     {
-      return true;
-    }
-    occupied |= std::uint64_t(1) << static_cast<int>(bin);
-  }
-  return (occupied & (occupied + 1)) != 0;
+      const double bin = (largest - x) / width;
+      return bin < 64.0 ? static_cast<int>(bin) : std::numeric_limits<int>::max();
+    });
 }
 
 /** The smallest jump the noise rule of the two-sheet test accepts, as a ratio. */
@@ -174,13 +199,13 @@ Fit FitAndProject(const Vec3& x,
     double cut = 0.0;
     double widest = parameters.SheetGapRatio;
     const double noiseGap = parameters.SheetGapNoiseWidths * noise;
-    sorted = heights;
     // The screens are exact (for ratios above 2 and for the noise gap); a
     // smaller ratio always sorts.
     if (smallest < m &&
-      (parameters.SheetGapRatio < 2.0 || MayHoldRatioTwoGap(sorted, smallest - 1) ||
-        (noiseGap > 0.0 && MayHoldGapWiderThan(sorted, smallest - 1, noiseGap))))
+      (parameters.SheetGapRatio < 2.0 || MayHoldRatioTwoGap(heights, smallest - 1) ||
+        (noiseGap > 0.0 && MayHoldGapWiderThan(heights, smallest - 1, noiseGap))))
     {
+      sorted = heights;
       std::sort(sorted.begin(), sorted.end());
       // The largest jump by the ratio; failing that, the widest one above
       // both the noise gap and the smaller ratio.
