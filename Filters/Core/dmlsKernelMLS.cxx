@@ -35,21 +35,25 @@ struct Fit
 };
 
 /**
- * Counts of `values` in 64 bins numbered down from the largest value, the last
- * bin taking every value beyond; `binOf` maps a value to its bin. Returns
- * whether the bins from 0 down to the one holding the `from`-th smallest value
- * are all occupied; false when that value lies beyond the 64 bins. Values
- * above the `from`-th smallest occupy no lower bin than it, so the answer
- * needs no partition of the values.
+ * Counts of `values` in 64 bins numbered down from the largest value; `binOf`
+ * maps a value to its bin, values beyond the last bin are not counted.
+ * Returns whether the bins from 0 down to the one holding the `from`-th
+ * smallest value are all occupied; false when that value lies beyond the 64
+ * bins. Values above the `from`-th smallest occupy no lower bin than it, so
+ * the answer needs no partition of the values.
  */
 template<typename BinOf>
 bool BinsFilledDownTo(const std::vector<double>& values, std::size_t from, BinOf binOf)
 {
   constexpr int bins = 64;
-  std::array<std::uint32_t, bins + 1> count{};
+  std::array<std::uint32_t, bins> count{};
   for (double x : values)
   {
-    ++count[static_cast<std::size_t>(std::min(binOf(x), bins))];
+    const int bin = binOf(x);
+    if (bin < bins)
+    {
+      ++count[static_cast<std::size_t>(bin)];
+    }
   }
   // The `from`-th smallest is the (size - from)-th largest.
   const std::size_t wanted = values.size() - from;
