@@ -17,8 +17,8 @@
  * surface vertices, farther than MaximumMoveNoiseWidths noise widths, or that
  * lay as far, but not three times as far, outside the oriented tangent planes
  * of OverSurfaceVotes of their 16 nearest surface vertices, or a few widths off LayerProbeVotes
- * vertices of a denser sheet along their normal. Each kept point is projected onto a
- * plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its spread: its 1-ring
+ * vertices of a denser sheet along their normal or the vertices'. Each kept point is projected onto
+ * a plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its spread: its 1-ring
  * (ONE_RING) or the kept points within its spread radius (BALL, default). NumberOfPasses Jacobi
  * passes are made. Normals are oriented outward when input 0 carries the classifier's
  * `InsideDirection` array.
@@ -213,8 +213,12 @@ public:
    * 0 = off, the paper). In a dense cloud a clustered group becomes a sheet
    * of the preliminary surface that shelters its own points from the test
    * above; the surface beneath lies along their normals. The two faces of a
-   * thin part lie so too, but are equally dense. Needs what OverSurfaceVotes
-   * needs.
+   * thin part lie so too, but are equally dense. The same number of surface
+   * vertices also looks along their own normals, 4 to 12 widths out, within
+   * 3 widths of the line: a point so seen by vertices of one side goes when
+   * it is 1.4 times sparser than their median (1.5 facing away) and a gap
+   * parts it from them, since a thick group's own normals tilt while the
+   * sheet's beneath do not. Needs what OverSurfaceVotes needs.
    */
   vtkSetClampMacro(LayerProbeVotes, int, 0, 64);
   vtkGetMacro(LayerProbeVotes, int);

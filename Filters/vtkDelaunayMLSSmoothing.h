@@ -27,7 +27,8 @@
  *    that lay that far outside the oriented tangent planes of OverSurfaceVotes
  *    of its 16 nearest surface vertices, but not three times as far (a group
  *    floating over the surface), or as far off LayerProbeVotes vertices of a
- *    denser sheet along its normal (a group that is a sheet of its own).
+ *    denser sheet along its normal or theirs (a group that is a sheet of its
+ *    own).
  *
  * The triangulation of the points is built once.
  *
@@ -445,8 +446,12 @@ public:
    * 0 = off, the paper). In a dense cloud a clustered group becomes a sheet
    * of the preliminary surface that shelters its own points from the test
    * above; the surface beneath lies along their normals. The two faces of a
-   * thin part lie so too, but are equally dense. Needs what OverSurfaceVotes
-   * needs.
+   * thin part lie so too, but are equally dense. The same number of surface
+   * vertices also looks along their own normals, 4 to 12 widths out, within
+   * 3 widths of the line: a point so seen by vertices of one side goes when
+   * it is 1.4 times sparser than their median (1.5 facing away) and a gap
+   * parts it from them, since a thick group's own normals tilt while the
+   * sheet's beneath do not. Needs what OverSurfaceVotes needs.
    */
   vtkSetClampMacro(LayerProbeVotes, int, 0, 64);
   vtkGetMacro(LayerProbeVotes, int);

@@ -1600,6 +1600,136 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     }
     return false;
   };
+  // The same probe along the surface vertices' own normals: a layer's points
+  // fit a thick sheet, so their normals tilt, but those of the sheet beneath
+  // do not. Each vertex looks out both ways along its normal for the kept
+  // points whose input position its normal line passes within
+  // LayerNormalRadiusWidths, one to OverSurfaceHeightRange times the limit
+  // away (as sideOf asks). A point that enough vertices of one side see so
+  // goes when it is sparser than their median spacing by the side's ratio,
+  // and when a gap parts it from them: a layer floats, while a crease or a
+  // fold of the surface reaches the point through the space between.
+  std::vector<std::uint8_t> overDenserSheet;
+  if (layerProbe)
+  {
+    const double width = overSurfaceLimit / parameters.MaximumMoveNoiseWidths;
+    const double lateral = MlsParameters::LayerNormalRadiusWidths * width;
+    const double middle = 0.5 * (1.0 + MlsParameters::OverSurfaceHeightRange) * overSurfaceLimit;
+    const double halfSpan = 0.5 * (MlsParameters::OverSurfaceHeightRange - 1.0) * overSurfaceLimit;
+    const double reach = std::sqrt(halfSpan * halfSpan + lateral * lateral);
+    // seen[a]: the kept points (slot, side) that surface vertex a sees so.
+    std::vector<std::vector<std::pair<std::uint32_t, std::int8_t>>> seen(surfaceVertices.size());
+    ParallelFor(surfaceVertices.size(),
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
+      {
+        std::vector<KdTree::Index> hits;
+        for (std::size_t a = begin; a < end; ++a)
+        {
+          const std::uint32_t v = surfaceVertices[a];
+          if (!hasNormal(v))
+          {
+            continue;
+          }
+          for (const int way : { -1, 1 })
+          {
+            keptTree.WithinRadiusUnordered(
+              current[v] + (way * middle) * result.Normals[v], reach, hits);
+            for (KdTree::Index k : hits)
+            {
+              const Vec3 offset = points[keptIndices[k]] - current[v];
+              const double height = Dot(offset, result.Normals[v]);
+              if (Dot(offset, offset) - height * height <= lateral * lateral &&
+                sideOf(keptIndices[k], v) == way)
+              {
+                seen[a].emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int8_t>(way));
+              }
+            }
+          }
+        }
+      },
+      {});
+    // Regrouped per point and side (slot 2k + 1 when outside), in vertex order.
+    auto slotOf = [](const std::pair<std::uint32_t, std::int8_t>& hit)
+    { return 2 * static_cast<std::size_t>(hit.first) + (hit.second > 0 ? 1 : 0); };
+    std::vector<std::uint32_t> first(2 * keptIndices.size() + 1, 0);
+    for (const auto& list : seen)
+    {
+      for (const auto& hit : list)
+      {
+        ++first[slotOf(hit) + 1];
+      }
+    }
+    for (std::size_t c = 1; c < first.size(); ++c)
+    {
+      first[c] += first[c - 1];
+    }
+    std::vector<std::uint32_t> seers(first.back());
+    {
+      std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+      for (std::size_t a = 0; a < seen.size(); ++a)
+      {
+        for (const auto& hit : seen[a])
+        {
+          seers[fill[slotOf(hit)]++] = static_cast<std::uint32_t>(a);
+        }
+      }
+    }
+    seen = {};
+    // The gap: the kept points within one width of the midpoint between
+    // vertex and point, against those within one width of the vertex.
+    auto partedByGap = [&](std::uint32_t v, std::uint32_t i, std::vector<KdTree::Index>& found)
+    {
+      keptTree.WithinRadiusUnordered(0.5 * (current[v] + points[i]), width, found);
+      const double between = static_cast<double>(found.size());
+      keptTree.WithinRadiusUnordered(current[v], width, found);
+      return between <= MlsParameters::LayerNormalGapShare * static_cast<double>(found.size());
+    };
+    overDenserSheet.assign(keptIndices.size(), 0);
+    ParallelFor(keptIndices.size(),
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
+      {
+        std::vector<double> values, theirs;
+        std::vector<KdTree::Index> found;
+        const auto votes = static_cast<std::uint32_t>(parameters.LayerProbeVotes);
+        for (std::size_t k = begin; k < end; ++k)
+        {
+          const std::uint32_t i = keptIndices[k];
+          double ownSpacing = -1.0;
+          for (std::size_t outside = 0; outside < 2 && !overDenserSheet[k]; ++outside)
+          {
+            const std::uint32_t from = first[2 * k + outside], to = first[2 * k + outside + 1];
+            if (to - from < votes)
+            {
+              continue;
+            }
+            if (ownSpacing < 0.0)
+            {
+              ownSpacing = spreadSpacing(i, values);
+            }
+            theirs.clear();
+            for (std::uint32_t c = from; c < to; ++c)
+            {
+              theirs.push_back(vertexSpacing[seers[c]]);
+            }
+            const double ratio = outside ? MlsParameters::LayerNormalDensityRatio
+                                         : MlsParameters::LayerProbeFacingAwayDensityRatio;
+            if (!(ownSpacing > ratio * Median(theirs)))
+            {
+              continue;
+            }
+            std::uint32_t parted = 0;
+            for (std::uint32_t c = from; c < to && parted < votes; ++c)
+            {
+              parted += partedByGap(surfaceVertices[seers[c]], i, found) ? 1 : 0;
+            }
+            overDenserSheet[k] = parted >= votes ? 1 : 0;
+          }
+        }
+      },
+      {});
+  }
   std::vector<std::uint8_t> removed(keptIndices.size(), 0);
   ParallelFor(keptIndices.size(),
     parameters.Threads,
@@ -1646,7 +1776,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         const bool overSurface =
           !movedTooFar && overSurfaceTest && floatsOverSurface(i, nearestVertices);
         const bool besideDenserSheet = !movedTooFar && !overSurface && layerProbe &&
-          nextToDenserSheet(i, probeHits, probeValues);
+          (overDenserSheet[k] || nextToDenserSheet(i, probeHits, probeValues));
         removed[k] =
           offItsFit || inThickLayer || movedTooFar || overSurface || besideDenserSheet ? 1 : 0;
       }

@@ -182,14 +182,25 @@ struct MlsParameters
    * under it, the labelling turns the surface beneath away from it, hence
    * both sides and the stricter ratio there. The spacing is each point's
    * mean distance to its 5 nearest over the whole cloud, its median over the
-   * point's spread. Needs what the over-surface test needs. Measured in the
-   * README.
+   * point's spread. The same votes probe along the surface vertices' own
+   * normals as well: a point whose input position lies within
+   * LayerNormalRadiusWidths of the normal lines of this many vertices of one
+   * side, seen as above, goes when its spacing is LayerNormalDensityRatio
+   * times their median (LayerProbeFacingAwayDensityRatio facing away) and a
+   * gap parts it from this many of them (the kept points within a width of
+   * the midpoint at most LayerNormalGapShare of those within a width of the
+   * vertex): a thick layer's own normals tilt, the sheet's beneath do not,
+   * and a crease or fold of the surface fills the space between. Needs what
+   * the over-surface test needs. Measured in the README.
    */
   int LayerProbeVotes = 3;
   static constexpr double LayerProbeNearWidths = 3.0;
   static constexpr double LayerProbeRadiusWidths = 2.0;
   static constexpr double LayerProbeDensityRatio = 1.3;
   static constexpr double LayerProbeFacingAwayDensityRatio = 1.5;
+  static constexpr double LayerNormalRadiusWidths = 3.0;
+  static constexpr double LayerNormalDensityRatio = 1.4;
+  static constexpr double LayerNormalGapShare = 0.12;
   /**
    * Drop a kept point whose last fit leaves an RMS residual above this many
    * estimated noise widths (0 = off, the paper). The last pass fits the

@@ -356,14 +356,15 @@ int main(int argc, char* argv[])
     noOverSurface.Mls.OverSurfaceVotes = 0;
     const Measure under = RunDelaunayMLS(truth, clustered, noOverSurface);
     PrintComparison(model + ": clustered outliers, over-surface test", kept, under);
-    // Measured (15K): clustered surviving 8.0 % / 3.3 % against 45 % / 32 %
-    // without (0.18x / 0.10x; 0.14x / 0.17x before the sparse-layer test read
-    // the whole cloud's spacing, 0.26x / 0.29x with the smoothed heights alone,
-    // 4 local noise widths and 5 votes), ratio 0.458 / 0.442 against 0.612 /
-    // 0.565 (0.75x / 0.78x), no true point lost (triceratops / bunny00).
+    // Measured (15K): clustered surviving 8.0 % / 2.7 % against 24 % / 22 %
+    // without (0.33x / 0.12x; 45 % / 32 % without, 0.18x / 0.10x, before the
+    // layer probe looked along the surface vertices' normals too, which now
+    // takes part of what this test takes; 0.26x / 0.29x with the smoothed
+    // heights alone, 4 local noise widths and 5 votes), ratio 0.458 / 0.439
+    // against 0.521 / 0.525, no true point lost (triceratops / bunny00).
     CheckRelative(kept.ClusteredSurviving,
       under.ClusteredSurviving,
-      0.25,
+      0.45,
       model + ": clustered surviving, over-surface test / without");
     CheckRelative(
       kept.Ratio, under.Ratio, 0.95, model + ": clustered, RMS ratio, over-surface / without");
@@ -468,6 +469,31 @@ int main(int argc, char* argv[])
       "fandisk 20K sigma 1 %: layer probe, true points lost",
       probed.TrueLost,
       0.003);
+  }
+  {
+    // Where the group is thick against its spreads (triceratops, 20K points
+    // at sigma = 1 %), its points' fitted normals tilt away from the sheet
+    // beneath, and a probe along them misses it; the surface vertices beneath
+    // look along their own normals. Measured: clustered surviving 4.0 %
+    // (20 % with the probe along the points' normals alone), ratio 0.446
+    // (0.532), true points lost 0.04 %.
+    const dmlsbench::GroundTruth truth(folder + "/triceratops.off");
+    dmlsbench::CaseSpec spec = Spec(20000, 0.01, 1);
+    spec.UniformOutliers = 0.02;
+    spec.ClusteredOutliers = 0.01;
+    const dmlsbench::NoisyCase thick = truth.Make(spec);
+    const Measure m = RunDelaunayMLS(truth, thick, Parameters(0));
+    std::printf("triceratops 20K sigma 1 %%, clustered outliers: surviving %.3f, ratio %.3f, "
+                "true points lost %.4f\n",
+      m.ClusteredSurviving,
+      m.Ratio,
+      m.TrueLost);
+    Check(m.ClusteredSurviving <= 0.08,
+      "triceratops 20K sigma 1 %: clustered surviving",
+      m.ClusteredSurviving,
+      0.08);
+    Check(m.Ratio <= 0.48, "triceratops 20K sigma 1 %: RMS ratio", m.Ratio, 0.48);
+    Check(m.TrueLost <= 0.003, "triceratops 20K sigma 1 %: true points lost", m.TrueLost, 0.003);
   }
   {
     // Thin parts at low noise (bunny00's ears, sigma = 0.25 %, a third of the
