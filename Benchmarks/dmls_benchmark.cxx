@@ -499,6 +499,10 @@ public:
         uniformInBand += distances[i] <= NoiseBandSigmas * sigma;
         this->UniformFarCount += this->FarFromSurface[i];
       }
+      else if (kind[i] == 2)
+      {
+        this->ClusteredFarCount += this->FarFromSurface[i];
+      }
     }
     this->NoisyRms = dmlsbench::Summarize(inlierDistances).Rms;
     this->NoisyThinP99 = Percentile99(thinInlierDistances);
@@ -512,18 +516,20 @@ public:
     double Ratio = 0, UniformSurviving = 0, ClusteredSurviving = 0, TrueLost = 0, Uncovered = 0;
     /** NaN where undefined: no thin part, no output point in one, no such outliers. */
     double ThinShare = Nan, ThinP99 = Nan, ThinRatio = Nan, UniformInBand = Nan,
-           UniformLeftFar = Nan;
+           UniformLeftFar = Nan, ClusteredLeftFar = Nan;
   };
 
   Row Measure(const Output& out) const
   {
     Row row;
-    std::size_t uniformLeft = 0, uniformLeftFar = 0, clusteredLeft = 0, inliersKept = 0;
+    std::size_t uniformLeft = 0, uniformLeftFar = 0, clusteredLeft = 0, clusteredLeftFar = 0,
+                inliersKept = 0;
     for (std::uint32_t s : out.Source)
     {
       uniformLeft += this->Kind[s] == 1;
       uniformLeftFar += this->Kind[s] == 1 && this->FarFromSurface[s];
       clusteredLeft += this->Kind[s] == 2;
+      clusteredLeftFar += this->Kind[s] == 2 && this->FarFromSurface[s];
       inliersKept += this->Kind[s] == 0;
     }
     std::vector<dmls::Vec3> closest;
@@ -569,6 +575,11 @@ public:
     row.UniformLeftFar = this->UniformFarCount && !std::isnan(this->UniformInBand)
       ? double(uniformLeftFar) / this->UniformFarCount
       : Nan;
+    // A clustered group pushed off one part can land in the noise band of
+    // another, where it is a sample like any other: only the rest is counted.
+    row.ClusteredLeftFar = this->ClusteredFarCount && !std::isnan(this->UniformInBand)
+      ? double(clusteredLeftFar) / this->ClusteredFarCount
+      : Nan;
     return row;
   }
 
@@ -608,7 +619,8 @@ private:
   std::vector<std::uint8_t> ReferenceThin, FarFromSurface;
   double Spacing = 0.0, ThinThreshold = 0.0, ThinShare = Nan, NoisyThinP99 = Nan,
          UniformInBand = Nan;
-  std::size_t InlierCount = 0, UniformCount = 0, ClusteredCount = 0, UniformFarCount = 0;
+  std::size_t InlierCount = 0, UniformCount = 0, ClusteredCount = 0, UniformFarCount = 0,
+              ClusteredFarCount = 0;
 };
 
 double Median(std::vector<double> values)
@@ -802,7 +814,7 @@ int Measure(const Arguments& args)
   }
   std::printf("file\tkept\tratio\trms\tmean\tp99\tmax\tuniform_surviving\tclustered_surviving\t"
               "true_lost\tuncovered\tthin_share\tthin_p99\tthin_ratio\tuniform_in_band\t"
-              "uniform_left_far\tmove_median\tmove_rms\tmove_p99\tmove_max\n");
+              "uniform_left_far\tclustered_left_far\tmove_median\tmove_rms\tmove_p99\tmove_max\n");
   for (const std::string& file : args.Files)
   {
     const auto result = dmlsbench::files::ReadResult(file);
@@ -828,7 +840,7 @@ int Measure(const Arguments& args)
     {
       const auto row = yardstick->Measure(out);
       std::printf("%.4f\t%.4g\t%.4g\t%.4g\t%.4g\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%.4g\t%.4f\t%.4f\t%."
-                  "4f\t",
+                  "4f\t%.4f\t",
         row.Ratio,
         row.Error.Rms,
         row.Error.Mean,
@@ -842,11 +854,12 @@ int Measure(const Arguments& args)
         row.ThinP99,
         row.ThinRatio,
         row.UniformInBand,
-        row.UniformLeftFar);
+        row.UniformLeftFar,
+        row.ClusteredLeftFar);
     }
     else
     {
-      for (int column = 0; column < 14; ++column)
+      for (int column = 0; column < 15; ++column)
       {
         std::printf("nan\t");
       }
@@ -872,7 +885,7 @@ int Legacy(const Arguments& args)
     std::cout
       << "label\tmesh\tsamples\tnoise\tuniform\tclustered\tmethod\tratio\trms\tp99\tmax\t"
          "uniform_surviving\tclustered_surviving\ttrue_lost\tuncovered\tthin_share\tthin_p99\t"
-         "thin_ratio\tuniform_in_band\tuniform_left_far\tseconds\tnote\n";
+         "thin_ratio\tuniform_in_band\tuniform_left_far\tclustered_left_far\tseconds\tnote\n";
   }
   std::stringstream list(args.Get("methods", "dmls"));
   std::string method;
@@ -881,7 +894,7 @@ int Legacy(const Arguments& args)
     const Output out = RunMethod(method, c.Points, c.Kind, parameters);
     const auto row = yardstick.Measure(out);
     std::printf("%s\t%s\t%zu\t%.4f\t%.3f\t%.3f\t%s\t%.3f\t%.3g\t%.3g\t%.3g\t%.4f\t%.4f\t%.4f\t%."
-                "4f\t%.4f\t%.3g\t%.3f\t%.4f\t%.4f\t%.3f\t%s\n",
+                "4f\t%.4f\t%.3g\t%.3f\t%.4f\t%.4f\t%.4f\t%.3f\t%s\n",
       args.Get("label").c_str(),
       BaseName(mesh).c_str(),
       spec.Samples,
@@ -902,6 +915,7 @@ int Legacy(const Arguments& args)
       row.ThinRatio,
       row.UniformInBand,
       row.UniformLeftFar,
+      row.ClusteredLeftFar,
       out.Seconds,
       out.Note.c_str());
     std::fflush(stdout);

@@ -22,7 +22,7 @@ COLOURS = {"DelaunayMLS": "black", "k-NN MLS (our fit)": "tab:blue", "CGAL jet":
 NUMERIC = ["samples", "noise", "uniform", "clustered", "points", "spacing", "sigma", "kept", "ratio", "rms",
            "mean", "p99", "max", "uniform_surviving", "clustered_surviving", "true_lost",
            "uncovered", "thin_share", "thin_p99", "thin_ratio", "uniform_in_band",
-           "uniform_left_far", "move_median", "move_rms", "move_p99", "move_max", "seconds", "wall",
+           "uniform_left_far", "clustered_left_far", "move_median", "move_rms", "move_p99", "move_max", "seconds", "wall",
            "peak_mb", "repeat"]
 BEGIN, END = "<!-- results:begin -->", "<!-- results:end -->"
 SPDX = ["SPDX-FileCopyrightText: 2026 DelaunayMLS contributors",
@@ -367,8 +367,8 @@ def per_case_table(cases, families):
 def per_method_table(rows, cases):
     lines = ["| tool | parameter | ratio (no outl.) median / worst | lost | uncovered | "
              "thin ratio (no outl.) median / worst | ratio (outl.) median / worst | uniform left | "
-             "uniform left beyond 3σ | clustered left | lost | uncovered | thin ratio (outl.) "
-             "median / worst | seconds | peak MB |", "|" + "---|" * 15]
+             "uniform left beyond 3σ | clustered left | clustered left beyond 3σ | lost | "
+             "uncovered | thin ratio (outl.) median / worst | seconds | peak MB |", "|" + "---|" * 16]
     for method in methods_in(rows):
         if method == "delaunay":
             continue
@@ -392,6 +392,7 @@ def per_method_table(rows, cases):
         cells += [pct(median(r["uniform_surviving"] for r in dirty), 0),
                   pct(median(r["uniform_left_far"] for r in dirty), 0),
                   pct(median(r["clustered_surviving"] for r in dirty), 0),
+                  pct(median(r.get("clustered_left_far") for r in dirty), 0),
                   pct(median(r["true_lost"] for r in dirty)),
                   pct(median(r["uncovered"] for r in dirty))]
         cells.append("%s / %s" % (fmt(median(r["thin_ratio"] for r in dirty)),
@@ -529,13 +530,15 @@ def dense_bullet(rows):
                     if method not in ("dmls", "delaunay")})
     text = ("- **Dense clouds** (%s points, σ = 0.5 %%, 2 %% uniform + 1 %% clustered outliers, "
             "%d models): DelaunayMLS ratio median %s (range %s–%s), clustered surviving median "
-            "%s (range %s–%s), uniform surviving %s, true points lost at most %s" % (
+            "%s (range %s–%s; beyond 3σ of the true surface %s), uniform surviving %s, true points "
+            "lost at most %s" % (
                 "{:,}".format(int(ours[0]["samples"])), len(ours),
                 fmt(median([r["ratio"] for r in ours])), fmt(min(r["ratio"] for r in ours)),
                 fmt(max(r["ratio"] for r in ours)),
                 pct(median([r["clustered_surviving"] for r in ours]), 0),
                 pct(min(r["clustered_surviving"] for r in ours), 0),
                 pct(max(r["clustered_surviving"] for r in ours), 0),
+                pct(median([r.get("clustered_left_far") for r in ours]), 0),
                 pct(median([r["uniform_surviving"] for r in ours]), 0),
                 pct(worst([r["true_lost"] for r in ours]), 2)))
     others = []
@@ -723,21 +726,22 @@ def details(output, cases):
                   "the true surface.%s" % (any_row["points"], any_row["spacing"],
                                            pct(measured.get("thin_share")), band), "",
                   "| tool | parameter | kept | ratio | rms | mean | p99 | max | thin p99 | "
-                  "thin ratio | uniform left | uniform left beyond 3σ | clustered left | lost | "
-                  "uncovered | s | peak MB |", "|" + "---|" * 17]
+                  "thin ratio | uniform left | uniform left beyond 3σ | clustered left | "
+                  "clustered left beyond 3σ | lost | uncovered | s | peak MB |", "|" + "---|" * 18]
         for method in methods_in(list(case.values())):
             r = case[method]
             if method == "delaunay":
-                lines.append("| CGAL Delaunay |" + " – |" * 14 + " %s | %s |" % (
+                lines.append("| CGAL Delaunay |" + " – |" * 15 + " %s | %s |" % (
                     fmt(r["seconds"]), fmt(r["peak_mb"], 0)))
                 continue
             lines.append("| %s | %s | %d | %s | %.3g | %.3g | %.3g | %.3g | %s | %s | %s | %s | "
-                         "%s | %s | %s | %s | %s |" % (
+                         "%s | %s | %s | %s | %s | %s |" % (
                              r["family"], r["parameter"], r["kept"], fmt(r["ratio"], 3), r["rms"],
                              r["mean"], r["p99"], r["max"],
                              "–" if r.get("thin_p99") is None else "%.3g" % r["thin_p99"],
                              fmt(r.get("thin_ratio"), 3), pct(r["uniform_surviving"]),
                              pct(r.get("uniform_left_far")), pct(r["clustered_surviving"]),
+                             pct(r.get("clustered_left_far")),
                              pct(r["true_lost"]), pct(r["uncovered"]), fmt(r["seconds"]),
                              fmt(r["peak_mb"], 0)))
         lines.append("")
@@ -785,7 +789,9 @@ def write(output, quick=False, readme=None):
                 "the inward normal, is thinner than 4 mean spacings of the noisy inliers) / the "
                 "same for the noisy inliers there (≤ 1: no point pulled across). **uniform left "
                 "beyond 3σ** = share of the uniform outliers farther than 3σ from the true surface "
-                "that survive (nearer ones cannot be told from inliers). "
+                "that survive (nearer ones cannot be told from inliers); **clustered left beyond "
+                "3σ** the same for the clustered group, part of which can land in the noise band "
+                "of another part of the model. "
                 "Each tool is shown at each parameter value and at "
                 "its best value per case (*oracle*: it needs the ground truth to choose); "
                 "DelaunayMLS runs with its defaults only. PCL radii are multiples *s* of the "

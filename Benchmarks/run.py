@@ -73,11 +73,12 @@ COLUMNS = ["part", "model", "samples", "noise", "uniform", "clustered", "seed", 
            "family", "method", "parameter", "points", "spacing", "sigma", "kept", "ratio", "rms", "mean",
            "p99", "max", "uniform_surviving", "clustered_surviving", "true_lost", "uncovered",
            "thin_share", "thin_p99", "thin_ratio", "uniform_in_band", "uniform_left_far",
-           "move_median", "move_rms", "move_p99", "move_max", "seconds", "wall", "peak_mb",
+           "clustered_left_far", "move_median", "move_rms", "move_p99", "move_max", "seconds", "wall", "peak_mb",
            "status", "note"]
 MEASURED = ["kept", "ratio", "rms", "mean", "p99", "max", "uniform_surviving",
             "clustered_surviving", "true_lost", "uncovered", "thin_share", "thin_p99",
-            "thin_ratio", "uniform_in_band", "uniform_left_far", "move_median", "move_rms",
+            "thin_ratio", "uniform_in_band", "uniform_left_far", "clustered_left_far", "move_median",
+            "move_rms",
             "move_p99", "move_max"]
 
 
