@@ -30,7 +30,7 @@ import numpy as np  # noqa: E402
 from delaunaymls import vtkDelaunayMLSSmoothing  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
-# Measured (default parameters): 2 of 30000 surface points removed,
+# Measured (default parameters): 6 of 30000 surface points removed,
 # 483 of 600 uniform outliers (80.5%), 300 of 300 clustered outliers.
 # The uniform bound guards the measured level with a margin; the method aims
 # higher (the sphere test asks 75%).
