@@ -632,8 +632,9 @@ const std::vector<Group>& Groups()
           "drop, as an outlier, a kept point whose normal line passes, 3 to 12 local noise widths "
           "away on either side, within 2 widths of N surface vertices of a sheet 1.3 times denser "
           "(1.5 where it faces away) that see it that far off their tangent planes (a group that "
-          "is a sheet of its own in a dense cloud), or that lies within 3 widths of the normal "
-          "lines of N vertices of such a sheet, a gap between; 0 = off",
+          "is a sheet of its own in a dense cloud), or whose input position lies 4 to 12 widths "
+          "out within 3 widths of the normal lines of N vertices of a sheet 1.4 times denser (1.5 "
+          "facing away), a gap between; 0 = off",
           "LayerProbeVotes",
           [](Filter* f) { return std::to_string(f->GetLayerProbeVotes()); },
           [](const std::string& o, const std::string& v, Filter* f, Settings&)
