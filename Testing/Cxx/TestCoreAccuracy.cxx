@@ -82,6 +82,15 @@ dmlsbench::CaseSpec Spec(std::size_t samples, double noise, std::uint64_t seed)
   return spec;
 }
 
+/** The benchmark's outliers added: 2 % uniform in the enlarged box, 1 % clustered off one region.
+ */
+dmlsbench::CaseSpec WithOutliers(dmlsbench::CaseSpec spec)
+{
+  spec.UniformOutliers = 0.02;
+  spec.ClusteredOutliers = 0.01;
+  return spec;
+}
+
 /** The defaults on `threads` threads, with the two options the tests switch. */
 dmls::PipelineParameters Parameters(int threads,
   bool removeFloating = false,
@@ -450,10 +459,7 @@ int main(int argc, char* argv[])
     // see it. The layer probe finds the denser sheet under it along their
     // normals.
     const dmlsbench::GroundTruth truth(folder + "/fandisk.off");
-    dmlsbench::CaseSpec spec = Spec(20000, 0.01, 1);
-    spec.UniformOutliers = 0.02;
-    spec.ClusteredOutliers = 0.01;
-    const dmlsbench::NoisyCase dense = truth.Make(spec);
+    const dmlsbench::NoisyCase dense = truth.Make(WithOutliers(Spec(20000, 0.01, 1)));
     const Measure probed = RunDelaunayMLS(truth, dense, Parameters(0));
     dmls::PipelineParameters noProbe = Parameters(0);
     noProbe.Mls.LayerProbeVotes = 0;
@@ -478,10 +484,7 @@ int main(int argc, char* argv[])
     // (20 % with the probe along the points' normals alone), ratio 0.446
     // (0.532), true points lost 0.04 %.
     const dmlsbench::GroundTruth truth(folder + "/triceratops.off");
-    dmlsbench::CaseSpec spec = Spec(20000, 0.01, 1);
-    spec.UniformOutliers = 0.02;
-    spec.ClusteredOutliers = 0.01;
-    const dmlsbench::NoisyCase thick = truth.Make(spec);
+    const dmlsbench::NoisyCase thick = truth.Make(WithOutliers(Spec(20000, 0.01, 1)));
     const Measure m = RunDelaunayMLS(truth, thick, Parameters(0));
     std::printf("triceratops 20K sigma 1 %%, clustered outliers: surviving %.3f, ratio %.3f, "
                 "true points lost %.4f\n",
