@@ -1512,25 +1512,34 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     return false;
   };
   // The layer probe's spacing: the whole cloud's 5-nearest spacing, as a
-  // median over each surface vertex's spread (a point's own, when probed, is
-  // taken the same way on demand: few points reach that far).
+  // median over each surface vertex's spread (a point's own is taken the
+  // same way, once, when a probe first asks for it).
   std::vector<double> measuredSpacing;
   const std::vector<double>& allSpacing = layerProbe
     ? CloudSpacing(points, cloudSpacing, parameters.Threads, measuredSpacing)
     : cloudSpacing;
   std::vector<std::uint32_t> keptSlot;
   std::vector<double> vertexSpacing;
+  // Each kept point's, cached: both probes ask for it, and the surface
+  // vertices' are all taken. Only the thread handling a point writes its slot.
+  std::vector<double> keptSpacing;
   auto spreadSpacing = [&](std::uint32_t i, std::vector<double>& values)
   {
-    values.clear();
-    for (std::uint32_t j : spreads[keptSlot[i]])
+    double& spacing = keptSpacing[keptSlot[i]];
+    if (spacing < 0.0)
     {
-      values.push_back(allSpacing[j]);
+      values.clear();
+      for (std::uint32_t j : spreads[keptSlot[i]])
+      {
+        values.push_back(allSpacing[j]);
+      }
+      spacing = values.empty() ? allSpacing[i] : Median(values);
     }
-    return values.empty() ? allSpacing[i] : Median(values);
+    return spacing;
   };
   if (layerProbe)
   {
+    keptSpacing.assign(keptIndices.size(), -1.0);
     keptSlot.assign(n, 0);
     for (std::size_t k = 0; k < keptIndices.size(); ++k)
     {
