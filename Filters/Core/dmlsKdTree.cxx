@@ -336,4 +336,45 @@ void KdTree::WithinRadiusUnordered(const Vec3& query,
     stack[top++] = node.Right;
   }
 }
+
+void KdTree::WithinRadiusWithDistances(const Vec3& query,
+  double radius,
+  std::vector<std::pair<double, Index>>& result) const
+{
+  result.clear();
+  if (this->Nodes.empty() || !(radius >= 0.0))
+  {
+    return;
+  }
+  const double r2 = radius * radius;
+  std::int32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0)
+  {
+    const std::int32_t id = stack[--top];
+    if (BoxDistanceSquared(query, this->BoxMin[id], this->BoxMax[id]) > r2)
+    {
+      continue;
+    }
+    const Node& node = this->Nodes[id];
+    if (node.Left < 0 || BoxFarthestSquared(query, this->BoxMin[id], this->BoxMax[id]) <= r2)
+    {
+      // Leaves and boxes wholly inside alike: every distance is wanted.
+      // Each pair is written and kept only when inside (no branch to mispredict).
+      std::size_t count = result.size();
+      result.resize(count + (node.End - node.Begin));
+      for (std::uint32_t i = node.Begin; i < node.End; ++i)
+      {
+        const double d2 = SquaredDistance(query, this->Ordered[i]);
+        result[count] = { d2, this->Order[i] };
+        count += d2 <= r2 ? 1 : 0;
+      }
+      result.resize(count);
+      continue;
+    }
+    stack[top++] = node.Left;
+    stack[top++] = node.Right;
+  }
+}
 } // namespace dmls

@@ -64,6 +64,15 @@ public:
   /** The same indices in the tree's order, for callers that select or sort them anyway. */
   void WithinRadiusUnordered(const Vec3& query, double radius, std::vector<Index>& result) const;
 
+  /**
+   * The same, as (squared distance, index) pairs in the tree's order: for
+   * callers that select the nearest of them, which would otherwise look every
+   * point up again.
+   */
+  void WithinRadiusWithDistances(const Vec3& query,
+    double radius,
+    std::vector<std::pair<double, Index>>& result) const;
+
 private:
   struct Node
   {

@@ -419,8 +419,17 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
     return std::find(begin, begin + static_cast<std::ptrdiff_t>(k), other) !=
       begin + static_cast<std::ptrdiff_t>(k);
   };
-  // Each thread gathers the edges of its own nodes; the order is total, so the
-  // sort gives the same edges whatever the thread count.
+  auto heavier = [](const Edge& x, const Edge& y)
+  {
+    if (x.Weight != y.Weight)
+    {
+      return x.Weight > y.Weight;
+    }
+    return x.A != y.A ? x.A < y.A : x.B < y.B;
+  };
+  // Each thread gathers and sorts the edges of its own nodes; Kruskal below
+  // merges the sorted runs as it goes. The order is total, so the merged
+  // sequence is the same whatever the thread count.
   const std::size_t runs = std::max<std::size_t>(
     1, std::min<std::size_t>(static_cast<std::size_t>(ResolveThreadCount(threads)), m / 65536));
   std::vector<std::vector<Edge>> runEdges(runs);
@@ -444,26 +453,23 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
           }
         }
       }
+      std::sort(own.begin(), own.end(), heavier);
     });
-  std::vector<Edge> edges;
-  edges.swap(runEdges[0]);
-  for (std::size_t r = 1; r < runs; ++r)
+  std::vector<std::size_t> runNext(runs, 0);
+  // The heaviest edge not yet taken from any run, or null when all are taken.
+  auto nextEdge = [&]() -> const Edge*
   {
-    edges.insert(edges.end(), runEdges[r].begin(), runEdges[r].end());
-    std::vector<Edge>().swap(runEdges[r]);
-  }
-  ParallelSort(
-    edges.begin(),
-    edges.end(),
-    [](const Edge& x, const Edge& y)
+    std::size_t best = runs;
+    for (std::size_t r = 0; r < runs; ++r)
     {
-      if (x.Weight != y.Weight)
+      if (runNext[r] < runEdges[r].size() &&
+        (best == runs || heavier(runEdges[r][runNext[r]], runEdges[best][runNext[best]])))
       {
-        return x.Weight > y.Weight;
+        best = r;
       }
-      return x.A != y.A ? x.A < y.A : x.B < y.B;
-    },
-    threads);
+    }
+    return best == runs ? nullptr : &runEdges[best][runNext[best]++];
+  };
   std::vector<std::uint32_t> forest(m), pieceOf(m);
   std::iota(forest.begin(), forest.end(), 0u);
   std::iota(pieceOf.begin(), pieceOf.end(), 0u);
@@ -483,23 +489,29 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
   std::vector<std::size_t> treeOffset(m + 1, 0);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> treeEdges;
   treeEdges.reserve(m);
-  for (std::size_t e = 0; e < edges.size(); ++e)
+  for (const Edge* edge = nextEdge(); edge; edge = nextEdge())
   {
-    const std::uint32_t ra = find(forest, edges[e].A), rb = find(forest, edges[e].B);
+    const std::uint32_t ra = find(forest, edge->A), rb = find(forest, edge->B);
     if (ra == rb)
     {
       continue;
     }
     forest[std::max(ra, rb)] = std::min(ra, rb);
-    treeEdges.emplace_back(edges[e].A, edges[e].B);
-    ++treeOffset[edges[e].A + 1];
-    ++treeOffset[edges[e].B + 1];
-    if (edges[e].Weight >= cut)
+    treeEdges.emplace_back(edge->A, edge->B);
+    const bool spanning = treeEdges.size() + 1 == m; // the lighter edges add nothing
+    ++treeOffset[edge->A + 1];
+    ++treeOffset[edge->B + 1];
+    if (edge->Weight >= cut)
     {
-      const std::uint32_t pa = find(pieceOf, edges[e].A), pb = find(pieceOf, edges[e].B);
+      const std::uint32_t pa = find(pieceOf, edge->A), pb = find(pieceOf, edge->B);
       pieceOf[std::max(pa, pb)] = std::min(pa, pb);
     }
+    if (spanning)
+    {
+      break;
+    }
   }
+  std::vector<std::vector<Edge>>().swap(runEdges);
   for (std::size_t a = 0; a < m; ++a)
   {
     treeOffset[a + 1] += treeOffset[a];
@@ -1240,26 +1252,21 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         double reach = cap > 0 && lastReach > 0.0 ? std::min(radius, 1.15 * lastReach) : radius;
         for (;;)
         {
-          keptTree.WithinRadiusUnordered(center, reach, hits);
-          if (cap == 0 || hits.size() >= cap || reach >= radius)
+          keptTree.WithinRadiusWithDistances(center, reach, nearest);
+          if (cap == 0 || nearest.size() >= cap || reach >= radius)
           {
             break;
           }
           reach = std::min(radius, 1.5 * reach);
         }
         lastReach = 0.0;
-        if (cap > 0 && hits.size() > cap)
+        if (cap > 0 && nearest.size() > cap)
         {
-          nearest.clear();
-          for (KdTree::Index h : hits)
-          {
-            nearest.emplace_back(SquaredDistance(center, keptPoints[h]), h);
-          }
           std::nth_element(nearest.begin(), nearest.begin() + (cap - 1), nearest.end());
           nearest.resize(cap);
           lastReach = std::sqrt(nearest[cap - 1].first);
-          takeNearest();
         }
+        takeNearest();
         const auto floorSize = static_cast<std::size_t>(parameters.MinimumSpreadSize);
         if (hits.size() < floorSize)
         {

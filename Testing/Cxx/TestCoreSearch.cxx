@@ -50,7 +50,8 @@ void TestRangeAndNearest(std::mt19937_64& random)
   const dmls::KdTree tree(points);
   bool rangeSame = true, unorderedSame = true, nearestSame = true, cappedSame = true;
   std::vector<dmls::KdTree::Index> sorted, unordered, brute;
-  std::vector<std::pair<double, dmls::KdTree::Index>> nearest, bruteNearest;
+  std::vector<std::pair<double, dmls::KdTree::Index>> nearest, bruteNearest, withDistances;
+  bool distancesSame = true;
   for (int q = 0; q < 200; ++q)
   {
     const dmls::Vec3 query = RandomPoints(1, random)[0];
@@ -69,6 +70,16 @@ void TestRangeAndNearest(std::mt19937_64& random)
     tree.WithinRadius(query, radius, sorted);
     rangeSame = rangeSame && sorted == brute;
     tree.WithinRadiusUnordered(query, radius, unordered);
+    // With distances: the unordered query's indices in its order, each with
+    // its exact squared distance (callers select the nearest from them).
+    tree.WithinRadiusWithDistances(query, radius, withDistances);
+    bool pairsSame = withDistances.size() == unordered.size();
+    for (std::size_t t = 0; pairsSame && t < unordered.size(); ++t)
+    {
+      pairsSame = withDistances[t].second == unordered[t] &&
+        withDistances[t].first == dmls::SquaredDistance(query, points[unordered[t]]);
+    }
+    distancesSame = distancesSame && pairsSame;
     std::sort(unordered.begin(), unordered.end());
     unorderedSame = unorderedSame && unordered == brute;
 
@@ -110,6 +121,9 @@ void TestRangeAndNearest(std::mt19937_64& random)
   Expect(hintedSame, "KNearestNear equals KNearest along a walk (2000 queries)");
   Expect(rangeSame, "WithinRadius equals brute force (200 queries, sorted by index)");
   Expect(unorderedSame, "WithinRadiusUnordered returns the same indices");
+  Expect(distancesSame,
+    "WithinRadiusWithDistances returns WithinRadiusUnordered's indices, in its order, with their "
+    "squared distances");
   Expect(nearestSame, "KNearest equals brute force, nearest first, ties by index");
   Expect(cappedSame, "KNearest with a distance bound equals brute force");
 }
