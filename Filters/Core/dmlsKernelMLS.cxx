@@ -1421,10 +1421,11 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       flippedEarly[nodes[a]] = flipped[a];
     }
     // Where the noise hides the sides (a blob, a needle), outside means nothing.
-    sideTests = MeasureUnresolvedNoise(
-                  nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads)
-                  .Share <= UnresolvedNoise::WarningShare;
+    result.Unresolved = MeasureUnresolvedNoise(
+      nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads);
+    sideTests = result.Unresolved.Share <= UnresolvedNoise::WarningShare;
   }
+  const bool orientedEarly = !flippedEarly.empty();
   const bool overSurfaceTest = sideTests && parameters.OverSurfaceVotes > 0;
   const bool layerProbe = sideTests && parameters.LayerProbeVotes > 0;
   if (progress && !progress(0.9))
@@ -1828,16 +1829,23 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
     result.Warnings.push_back("RemoveFloatingPoints needs the inside directions of the ball "
                               "classification to orient the normals: no point was removed by it");
   }
+  // The points left after the tests: the orientation (unless it ran before
+  // them), the noise measure (likewise) and the floating-point test search
+  // the same tree. The few points the tests removed do not change the share
+  // measured before them, so it is not measured again.
+  const bool graphAfterTests =
+    !insideDirection.empty() && (!orientedEarly || parameters.RemoveFloatingPoints);
+  std::vector<std::uint32_t> nodes;
+  std::vector<Vec3> nodePositions;
+  if (graphAfterTests)
+  {
+    gatherNodes(nodes, nodePositions);
+  }
+  const KdTree nodeTree(nodePositions, parameters.Threads);
   if (!insideDirection.empty())
   {
-    // Those left after the tests: the orientation (unless it ran before
-    // them) and the floating-point test search the same tree.
-    std::vector<std::uint32_t> nodes;
-    std::vector<Vec3> nodePositions;
-    gatherNodes(nodes, nodePositions);
-    const KdTree nodeTree(nodePositions, parameters.Threads);
     std::vector<std::uint8_t> flipped(nodes.size(), 0);
-    if (flippedEarly.empty())
+    if (!orientedEarly)
     {
       flipped = OrientAlongSpanningTree(
         nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
@@ -1849,8 +1857,11 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         flipped[a] = flippedEarly[nodes[a]];
       }
     }
-    result.Unresolved = MeasureUnresolvedNoise(
-      nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads);
+    if (!orientedEarly)
+    {
+      result.Unresolved = MeasureUnresolvedNoise(
+        nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads);
+    }
     if (result.Unresolved.Share > UnresolvedNoise::WarningShare)
     {
       const double diagonal = BoxDiagonal(points);
