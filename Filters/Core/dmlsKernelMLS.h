@@ -261,7 +261,11 @@ struct MlsResult
   std::size_t SpreadCap = 0;
   /** The local noise the over-surface test measured against (NoiseEstimate::LocalNoise). */
   double LocalNoise = 0.0;
-  /** Measured where the normals could be oriented (the inside directions were given). */
+  /**
+   * Measured where the normals could be oriented (the inside directions were
+   * given): on the kept points before the outlier tests when the side tests
+   * asked for it, else on those the tests left.
+   */
   UnresolvedNoise Unresolved;
   WarningList Warnings;
 };
