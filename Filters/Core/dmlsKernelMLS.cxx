@@ -9,7 +9,6 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
-#include <array>
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
@@ -1262,9 +1261,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         lastReach = 0.0;
         if (cap > 0 && nearest.size() > cap)
         {
-          std::nth_element(nearest.begin(), nearest.begin() + (cap - 1), nearest.end());
-          nearest.resize(cap);
-          lastReach = std::sqrt(nearest[cap - 1].first);
+          lastReach = std::sqrt(KeepNearest(nearest, cap, reach * reach));
         }
         takeNearest();
         const auto floorSize = static_cast<std::size_t>(parameters.MinimumSpreadSize);

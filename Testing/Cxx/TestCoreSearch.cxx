@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The search and ordering primitives every stage relies on, against brute
 // force: kd-tree range and k-nearest queries, the kd-tree's parallel build,
-// the parallel sort, the Z-order numbering of the prepared cloud, and the
-// parallel Delaunay insertion against the sequential one.
+// the selection of the nearest of a range query's hits, the parallel sort, the Z-order numbering of
+// the prepared cloud, and the parallel Delaunay insertion against the sequential one.
 #include "dmlsDelaunay.h"
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
@@ -126,6 +126,38 @@ void TestRangeAndNearest(std::mt19937_64& random)
     "squared distances");
   Expect(nearestSame, "KNearest equals brute force, nearest first, ties by index");
   Expect(cappedSame, "KNearest with a distance bound equals brute force");
+}
+
+// The histogram selection keeps exactly what a partition by (distance, index)
+// keeps: the same pairs, the same largest distance; ties fall by index.
+void TestKeepNearest(std::mt19937_64& random)
+{
+  using Pair = std::pair<double, dmls::KdTree::Index>;
+  bool same = true, largestSame = true;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const double bound = trial % 7 == 0 ? 0.0 : 0.5 + 0.01 * trial;
+    const std::size_t size = 1 + static_cast<std::size_t>(random() % 300);
+    // Few distinct distances in some trials: ties at the cut; the bound itself in others.
+    const int distinct = trial % 3 == 0 ? 4 : 1 << 20;
+    std::vector<Pair> pairs;
+    for (std::size_t t = 0; t < size; ++t)
+    {
+      const double level =
+        static_cast<double>(random() % distinct) / (distinct - 1 > 0 ? distinct - 1 : 1);
+      pairs.emplace_back(bound * level, static_cast<dmls::KdTree::Index>(random() % 100000));
+    }
+    const std::size_t count = static_cast<std::size_t>(random() % (size + 10));
+    std::vector<Pair> expected = pairs;
+    std::sort(expected.begin(), expected.end());
+    expected.resize(std::min(count, expected.size()));
+    const double largest = dmls::KeepNearest(pairs, count, bound);
+    std::sort(pairs.begin(), pairs.end());
+    same = same && pairs == expected;
+    largestSame = largestSame && largest == (expected.empty() ? 0.0 : expected.back().first);
+  }
+  Expect(same, "KeepNearest keeps the count smallest by distance, ties by index (400 sets)");
+  Expect(largestSame, "KeepNearest returns the largest squared distance kept");
 }
 
 void TestParallelSort(std::mt19937_64& random)
@@ -275,6 +307,7 @@ int main()
   std::mt19937_64 random(20261217);
   TestRangeAndNearest(random);
   TestParallelBuild(random);
+  TestKeepNearest(random);
   TestParallelSort(random);
   TestZOrder(random);
   TestTriangulations(random);
