@@ -5,7 +5,6 @@
 #include "dmlsParallel.h"
 
 #include <algorithm>
-#include <array>
 #include <exception>
 #include <limits>
 #include <numeric>
@@ -379,58 +378,4 @@ void KdTree::WithinRadiusWithDistances(const Vec3& query,
   }
 }
 
-double KeepNearest(std::vector<std::pair<double, KdTree::Index>>& pairs,
-  std::size_t count,
-  double bound)
-{
-  if (pairs.size() <= count)
-  {
-    double largest = 0.0;
-    for (const auto& pair : pairs)
-    {
-      largest = std::max(largest, pair.first);
-    }
-    return largest;
-  }
-  if (count == 0)
-  {
-    pairs.clear();
-    return 0.0;
-  }
-  constexpr int bins = 64;
-  const double scale = bound > 0.0 ? bins / bound : 0.0;
-  auto binOf = [scale](double squared)
-  { return std::min(bins - 1, static_cast<int>(squared * scale)); };
-  std::array<std::size_t, bins> histogram{};
-  for (const auto& pair : pairs)
-  {
-    ++histogram[binOf(pair.first)];
-  }
-  int last = 0;
-  std::size_t below = 0;
-  while (below + histogram[last] < count)
-  {
-    below += histogram[last++];
-  }
-  // Both compactions write every pair and advance only past those they keep
-  // (no branch on the distance to mispredict).
-  thread_local std::vector<std::pair<double, KdTree::Index>> lastBin;
-  lastBin.resize(histogram[last] + 1);
-  std::size_t kept = 0, inLast = 0;
-  for (const auto& pair : pairs)
-  {
-    const int bin = binOf(pair.first);
-    lastBin[inLast] = pair;
-    inLast += bin == last ? 1 : 0;
-    pairs[kept] = pair;
-    kept += bin < last ? 1 : 0;
-  }
-  const std::size_t more = count - below;
-  std::partial_sort(lastBin.begin(),
-    lastBin.begin() + static_cast<std::ptrdiff_t>(more),
-    lastBin.begin() + static_cast<std::ptrdiff_t>(inLast));
-  pairs.resize(below);
-  pairs.insert(pairs.end(), lastBin.begin(), lastBin.begin() + static_cast<std::ptrdiff_t>(more));
-  return pairs.back().first;
-}
 } // namespace dmls

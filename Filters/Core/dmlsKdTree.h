@@ -97,18 +97,6 @@ private:
   std::vector<Vec3> BoxMin, BoxMax;
 };
 
-/**
- * Keeps the `count` smallest of `pairs` (squared distance, index; ties by
- * index) and returns the largest squared distance kept (0 when none). Every
- * squared distance must lie in [0, bound], as a range query's do for bound =
- * its radius squared. The kept pairs are those below the histogram bin the
- * count ends in, in the input's order, then that bin's smallest, sorted: a
- * partition (std::nth_element) mispredicts about every other comparison,
- * which cost the spreads of a million points more than their range queries.
- */
-double KeepNearest(std::vector<std::pair<double, KdTree::Index>>& pairs,
-  std::size_t count,
-  double bound);
 } // namespace dmls
 
 #endif

@@ -5,6 +5,7 @@
 #include "dmlsBigBallClassifier.h"
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
+#include "dmlsSelection.h"
 
 #include <Eigen/Dense>
 
@@ -350,17 +351,6 @@ Fit FitAndProject(const Vec3& x,
   fit.Position = { result(0), result(1), result(2) };
   fit.Normal = { normal(0), normal(1), normal(2) };
   return fit;
-}
-
-double Median(std::vector<double>& values)
-{
-  if (values.empty())
-  {
-    return 0.0;
-  }
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + mid, values.end());
-  return values[mid];
 }
 
 /**

@@ -2,12 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The search and ordering primitives every stage relies on, against brute
 // force: kd-tree range and k-nearest queries, the kd-tree's parallel build,
-// the selection of the nearest of a range query's hits, the parallel sort, the Z-order numbering of
-// the prepared cloud, and the parallel Delaunay insertion against the sequential one.
+// the selections (the nearest of a range query's hits, a rank), the parallel sort, the Z-order
+// numbering of the prepared cloud, and the parallel Delaunay insertion against the sequential one.
 #include "dmlsDelaunay.h"
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
+#include "dmlsSelection.h"
 
 #include <algorithm>
 #include <array>
@@ -128,9 +129,9 @@ void TestRangeAndNearest(std::mt19937_64& random)
   Expect(cappedSame, "KNearest with a distance bound equals brute force");
 }
 
-// The histogram selection keeps exactly what a partition by (distance, index)
-// keeps: the same pairs, the same largest distance; ties fall by index.
-void TestKeepNearest(std::mt19937_64& random)
+// The histogram selections give exactly what a partition gives: the same
+// pairs kept by (distance, index), the same value at a rank.
+void TestSelection(std::mt19937_64& random)
 {
   using Pair = std::pair<double, dmls::KdTree::Index>;
   bool same = true, largestSame = true;
@@ -158,6 +159,34 @@ void TestKeepNearest(std::mt19937_64& random)
   }
   Expect(same, "KeepNearest keeps the count smallest by distance, ties by index (400 sets)");
   Expect(largestSame, "KeepNearest returns the largest squared distance kept");
+
+  // NthSmallest against std::nth_element: short and long arrays, ties,
+  // negative values, one value repeated, every rank of some arrays.
+  bool nthSame = true;
+  for (int trial = 0; trial < 400; ++trial)
+  {
+    const std::size_t size = 1 + static_cast<std::size_t>(random() % 200);
+    const int distinct = trial % 4 == 0 ? 3 : (trial % 4 == 1 ? 1 : 1 << 20);
+    std::vector<double> values;
+    for (std::size_t t = 0; t < size; ++t)
+    {
+      values.push_back(-5.0 + 0.001 * static_cast<double>(random() % distinct));
+    }
+    const std::size_t ranks = trial % 10 == 0 ? size : 1;
+    for (std::size_t r = 0; r < ranks; ++r)
+    {
+      const std::size_t nth = ranks == 1 ? static_cast<std::size_t>(random() % size) : r;
+      std::vector<double> expected = values, work = values;
+      std::nth_element(
+        expected.begin(), expected.begin() + static_cast<std::ptrdiff_t>(nth), expected.end());
+      nthSame = nthSame && dmls::NthSmallest(work, nth) == expected[nth];
+    }
+  }
+  Expect(nthSame, "NthSmallest equals std::nth_element (400 arrays, ties, every rank of 40)");
+  std::vector<double> none;
+  std::vector<double> odd{ 3.0, 1.0, 2.0 }, even{ 4.0, 1.0, 3.0, 2.0 };
+  Expect(dmls::Median(none) == 0.0 && dmls::Median(odd) == 2.0 && dmls::Median(even) == 3.0,
+    "Median: 0 for none, the middle of three, the upper middle of four");
 }
 
 void TestParallelSort(std::mt19937_64& random)
@@ -307,7 +336,7 @@ int main()
   std::mt19937_64 random(20261217);
   TestRangeAndNearest(random);
   TestParallelBuild(random);
-  TestKeepNearest(random);
+  TestSelection(random);
   TestParallelSort(random);
   TestZOrder(random);
   TestTriangulations(random);

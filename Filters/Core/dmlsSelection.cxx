@@ -1,0 +1,118 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "dmlsSelection.h"
+
+#include <algorithm>
+#include <array>
+
+namespace dmls
+{
+namespace
+{
+constexpr int Bins = 64;
+// Below this many values a partition is cheaper than the histogram's passes.
+constexpr std::size_t HistogramFrom = 24;
+} // namespace
+
+double KeepNearest(std::vector<std::pair<double, KdTree::Index>>& pairs,
+  std::size_t count,
+  double bound)
+{
+  if (pairs.size() <= count)
+  {
+    double largest = 0.0;
+    for (const auto& pair : pairs)
+    {
+      largest = std::max(largest, pair.first);
+    }
+    return largest;
+  }
+  if (count == 0)
+  {
+    pairs.clear();
+    return 0.0;
+  }
+  const double scale = bound > 0.0 ? Bins / bound : 0.0;
+  auto binOf = [scale](double squared)
+  { return std::min(Bins - 1, static_cast<int>(squared * scale)); };
+  std::array<std::size_t, Bins> histogram{};
+  for (const auto& pair : pairs)
+  {
+    ++histogram[binOf(pair.first)];
+  }
+  int last = 0;
+  std::size_t below = 0;
+  while (below + histogram[last] < count)
+  {
+    below += histogram[last++];
+  }
+  // Both compactions write every pair and advance only past those they keep.
+  thread_local std::vector<std::pair<double, KdTree::Index>> lastBin;
+  lastBin.resize(histogram[last] + 1);
+  std::size_t kept = 0, inLast = 0;
+  for (const auto& pair : pairs)
+  {
+    const int bin = binOf(pair.first);
+    lastBin[inLast] = pair;
+    inLast += bin == last ? 1 : 0;
+    pairs[kept] = pair;
+    kept += bin < last ? 1 : 0;
+  }
+  const std::size_t more = count - below;
+  std::partial_sort(lastBin.begin(),
+    lastBin.begin() + static_cast<std::ptrdiff_t>(more),
+    lastBin.begin() + static_cast<std::ptrdiff_t>(inLast));
+  pairs.resize(below);
+  pairs.insert(pairs.end(), lastBin.begin(), lastBin.begin() + static_cast<std::ptrdiff_t>(more));
+  return pairs.back().first;
+}
+
+double NthSmallest(std::vector<double>& values, std::size_t nth)
+{
+  if (values.size() < HistogramFrom)
+  {
+    std::nth_element(
+      values.begin(), values.begin() + static_cast<std::ptrdiff_t>(nth), values.end());
+    return values[nth];
+  }
+  double low = values[0], high = values[0];
+  for (double value : values)
+  {
+    low = std::min(low, value);
+    high = std::max(high, value);
+  }
+  const double scale = high > low ? Bins / (high - low) : 0.0;
+  // Monotone in the value (a difference and a product by positive constants
+  // round monotonically), so the bins keep the order.
+  auto binOf = [low, scale](double value)
+  { return std::min(Bins - 1, static_cast<int>((value - low) * scale)); };
+  std::array<std::size_t, Bins> histogram{};
+  for (double value : values)
+  {
+    ++histogram[binOf(value)];
+  }
+  int at = 0;
+  std::size_t below = 0;
+  while (below + histogram[at] <= nth)
+  {
+    below += histogram[at++];
+  }
+  thread_local std::vector<double> inBin;
+  inBin.resize(histogram[at] + 1);
+  std::size_t filled = 0;
+  for (double value : values)
+  {
+    inBin[filled] = value;
+    filled += binOf(value) == at ? 1 : 0;
+  }
+  const auto rank = static_cast<std::ptrdiff_t>(nth - below);
+  std::nth_element(
+    inBin.begin(), inBin.begin() + rank, inBin.begin() + static_cast<std::ptrdiff_t>(filled));
+  return inBin[static_cast<std::size_t>(rank)];
+}
+
+double Median(std::vector<double>& values)
+{
+  return values.empty() ? 0.0 : NthSmallest(values, values.size() / 2);
+}
+} // namespace dmls
