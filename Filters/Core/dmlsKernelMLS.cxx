@@ -322,7 +322,16 @@ Fit FitAndProject(const Vec3& x,
     rhs << h0, hu, hv, huu, huv, hvv;
     const double heightSquares = hh, weightSum = s0;
     const Eigen::LDLT<Eigen::Matrix<double, 6, 6>, Eigen::Lower> ldlt(normalMatrix);
-    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && ldlt.rcond() > 1e-12)
+    // rcond() estimates the condition with several more solves. The pivoting
+    // keeps |L_ij| <= 1, so cond(A) <= 192^2 max(D) / min(D) (infinity norm,
+    // 6 x 6): a D whose entries lie within 1e5 of each other passes the bound
+    // for sure (rcond above 2.7e-10), and most spreads need no estimate.
+    auto wellConditioned = [&ldlt]()
+    {
+      const double smallest = ldlt.vectorD().minCoeff(), largest = ldlt.vectorD().maxCoeff();
+      return smallest > 1e-5 * largest || ldlt.rcond() > 1e-12;
+    };
+    if (ldlt.info() == Eigen::Success && ldlt.isPositive() && wellConditioned())
     {
       const Eigen::Matrix<double, 6, 1> c = ldlt.solve(rhs);
       if (c.allFinite())
