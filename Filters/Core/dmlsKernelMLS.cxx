@@ -10,6 +10,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <cstdio>
@@ -430,6 +431,54 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
     }
     return x.A != y.A ? x.A < y.A : x.B < y.B;
   };
+  // Heaviest first: a radix sort on the leading 32 bits of the weights (in
+  // [0, 1], where larger doubles have larger bit patterns), then each run of
+  // equal leading bits by the full order. The same sequence as std::sort
+  // with `heavier`, without its comparisons of random weights, whose
+  // branches mispredict.
+  auto sortHeaviestFirst = [&heavier](std::vector<Edge>& edges)
+  {
+    auto key = [](const Edge& edge)
+    {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &edge.Weight, sizeof bits);
+      return ~static_cast<std::uint32_t>(bits >> 32); // descending
+    };
+    std::vector<Edge> buffer(edges.size());
+    for (int shift = 0; shift < 32; shift += 8)
+    {
+      std::array<std::size_t, 257> start{};
+      for (const Edge& edge : edges)
+      {
+        ++start[((key(edge) >> shift) & 0xff) + 1];
+      }
+      if (std::find(start.begin() + 1, start.end(), edges.size()) != start.end())
+      {
+        continue; // one byte value for all: the pass would not move anything
+      }
+      std::partial_sum(start.begin(), start.end(), start.begin());
+      for (const Edge& edge : edges)
+      {
+        buffer[start[(key(edge) >> shift) & 0xff]++] = edge;
+      }
+      edges.swap(buffer);
+    }
+    for (std::size_t first = 0; first < edges.size();)
+    {
+      std::size_t last = first + 1;
+      while (last < edges.size() && key(edges[last]) == key(edges[first]))
+      {
+        ++last;
+      }
+      if (last - first > 1)
+      {
+        std::sort(edges.begin() + static_cast<std::ptrdiff_t>(first),
+          edges.begin() + static_cast<std::ptrdiff_t>(last),
+          heavier);
+      }
+      first = last;
+    }
+  };
   // Each thread gathers and sorts the edges of its own nodes; Kruskal below
   // merges the sorted runs as it goes. The order is total, so the merged
   // sequence is the same whatever the thread count.
@@ -456,7 +505,7 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
           }
         }
       }
-      std::sort(own.begin(), own.end(), heavier);
+      sortHeaviestFirst(own);
     });
   std::vector<std::size_t> runNext(runs, 0);
   // The heaviest edge not yet taken from any run, or null when all are taken.
