@@ -291,35 +291,53 @@ void KdTree::WithinRadius(const Vec3& query, double radius, std::vector<Index>& 
   std::sort(result.begin(), result.end());
 }
 
-void KdTree::WithinRadiusUnordered(const Vec3& query,
-  double radius,
-  std::vector<Index>& result) const
+template<typename OnBox>
+void KdTree::ForBoxesInBall(const Vec3& query, double radius, OnBox onBox) const
 {
-  result.clear();
   if (this->Nodes.empty() || !(radius >= 0.0))
   {
     return;
   }
-  const double r2 = radius * radius;
+  const double squaredRadius = radius * radius;
   std::int32_t stack[128];
   int top = 0;
   stack[top++] = 0;
   while (top > 0)
   {
     const std::int32_t id = stack[--top];
-    if (BoxDistanceSquared(query, this->BoxMin[id], this->BoxMax[id]) > r2)
+    if (BoxDistanceSquared(query, this->BoxMin[id], this->BoxMax[id]) > squaredRadius)
     {
       continue;
     }
     const Node& node = this->Nodes[id];
-    if (BoxFarthestSquared(query, this->BoxMin[id], this->BoxMax[id]) <= r2)
+    const bool inside =
+      BoxFarthestSquared(query, this->BoxMin[id], this->BoxMax[id]) <= squaredRadius;
+    if (inside || node.Left < 0)
     {
-      // The whole box lies in the ball.
-      result.insert(result.end(), this->Order.begin() + node.Begin, this->Order.begin() + node.End);
+      onBox(node, inside);
       continue;
     }
-    if (node.Left < 0)
+    stack[top++] = node.Left;
+    stack[top++] = node.Right;
+  }
+}
+
+void KdTree::WithinRadiusUnordered(const Vec3& query,
+  double radius,
+  std::vector<Index>& result) const
+{
+  result.clear();
+  const double r2 = radius * radius;
+  this->ForBoxesInBall(query,
+    radius,
+    [&](const Node& node, bool inside)
     {
+      if (inside)
+      {
+        result.insert(
+          result.end(), this->Order.begin() + node.Begin, this->Order.begin() + node.End);
+        return;
+      }
       // Every index is written and kept only when inside: a branch on the
       // distance would be mispredicted for about every other point.
       std::size_t count = result.size();
@@ -330,11 +348,7 @@ void KdTree::WithinRadiusUnordered(const Vec3& query,
         count += SquaredDistance(query, this->Ordered[i]) <= r2 ? 1 : 0;
       }
       result.resize(count);
-      continue;
-    }
-    stack[top++] = node.Left;
-    stack[top++] = node.Right;
-  }
+    });
 }
 
 void KdTree::WithinRadiusWithDistances(const Vec3& query,
@@ -342,26 +356,12 @@ void KdTree::WithinRadiusWithDistances(const Vec3& query,
   std::vector<std::pair<double, Index>>& result) const
 {
   result.clear();
-  if (this->Nodes.empty() || !(radius >= 0.0))
-  {
-    return;
-  }
   const double r2 = radius * radius;
-  std::int32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0)
-  {
-    const std::int32_t id = stack[--top];
-    if (BoxDistanceSquared(query, this->BoxMin[id], this->BoxMax[id]) > r2)
+  // Boxes wholly inside and leaves alike: every distance is wanted.
+  this->ForBoxesInBall(query,
+    radius,
+    [&](const Node& node, bool)
     {
-      continue;
-    }
-    const Node& node = this->Nodes[id];
-    if (node.Left < 0 || BoxFarthestSquared(query, this->BoxMin[id], this->BoxMax[id]) <= r2)
-    {
-      // Leaves and boxes wholly inside alike: every distance is wanted.
-      // Each pair is written and kept only when inside (no branch to mispredict).
       std::size_t count = result.size();
       result.resize(count + (node.End - node.Begin));
       for (std::uint32_t i = node.Begin; i < node.End; ++i)
@@ -371,11 +371,6 @@ void KdTree::WithinRadiusWithDistances(const Vec3& query,
         count += d2 <= r2 ? 1 : 0;
       }
       result.resize(count);
-      continue;
-    }
-    stack[top++] = node.Left;
-    stack[top++] = node.Right;
-  }
+    });
 }
-
 } // namespace dmls

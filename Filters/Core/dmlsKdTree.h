@@ -81,6 +81,14 @@ private:
     std::int32_t Left = -1, Right = -1;
     std::uint8_t Axis = 0;
   };
+  /**
+   * onBox(node, whollyInside) for each leaf, and each box wholly inside, that
+   * the closed ball may reach, in the order of a depth-first walk (the range
+   * queries' order); nothing for an empty tree or a radius that is negative
+   * or NaN.
+   */
+  template<typename OnBox>
+  void ForBoxesInBall(const Vec3& query, double radius, OnBox onBox) const;
   std::int32_t Build(std::uint32_t begin,
     std::uint32_t end,
     int depth,
