@@ -12,6 +12,14 @@ namespace
 constexpr int Bins = 64;
 // Below this many values a partition is cheaper than the histogram's passes.
 constexpr std::size_t HistogramFrom = 24;
+
+// The bin of a scaled value in [0, Bins], compared before the conversion: a
+// range so narrow that its scale overflows gives inf or NaN (0 x inf), which
+// go to the last bin with the rest instead of into an undefined conversion.
+int BinOf(double scaled)
+{
+  return scaled < Bins - 1 ? static_cast<int>(scaled) : Bins - 1;
+}
 } // namespace
 
 double KeepNearest(std::vector<std::pair<double, KdTree::Index>>& pairs,
@@ -33,8 +41,7 @@ double KeepNearest(std::vector<std::pair<double, KdTree::Index>>& pairs,
     return 0.0;
   }
   const double scale = bound > 0.0 ? Bins / bound : 0.0;
-  auto binOf = [scale](double squared)
-  { return std::min(Bins - 1, static_cast<int>(squared * scale)); };
+  auto binOf = [scale](double squared) { return BinOf(squared * scale); };
   std::array<std::size_t, Bins> histogram{};
   for (const auto& pair : pairs)
   {
@@ -84,8 +91,7 @@ double NthSmallest(std::vector<double>& values, std::size_t nth)
   const double scale = high > low ? Bins / (high - low) : 0.0;
   // Monotone in the value (a difference and a product by positive constants
   // round monotonically), so the bins keep the order.
-  auto binOf = [low, scale](double value)
-  { return std::min(Bins - 1, static_cast<int>((value - low) * scale)); };
+  auto binOf = [low, scale](double value) { return BinOf((value - low) * scale); };
   std::array<std::size_t, Bins> histogram{};
   for (double value : values)
   {

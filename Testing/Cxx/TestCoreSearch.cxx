@@ -183,6 +183,28 @@ void TestSelection(std::mt19937_64& random)
     }
   }
   Expect(nthSame, "NthSmallest equals std::nth_element (400 arrays, ties, every rank of 40)");
+  // Ranges so narrow that the histogram's scale overflows (denormal spans).
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  std::vector<double> narrow(40, 0.0);
+  for (std::size_t t = 0; t < narrow.size(); t += 3)
+  {
+    narrow[t] = tiny;
+  }
+  std::vector<double> narrowExpected = narrow;
+  std::nth_element(narrowExpected.begin(), narrowExpected.begin() + 20, narrowExpected.end());
+  std::vector<Pair> narrowPairs;
+  for (std::size_t t = 0; t < narrow.size(); ++t)
+  {
+    narrowPairs.emplace_back(narrow[t], static_cast<dmls::KdTree::Index>(t));
+  }
+  std::vector<Pair> narrowKept = narrowPairs;
+  std::sort(narrowPairs.begin(), narrowPairs.end());
+  narrowPairs.resize(30);
+  const double narrowLargest = dmls::KeepNearest(narrowKept, 30, tiny);
+  std::sort(narrowKept.begin(), narrowKept.end());
+  Expect(dmls::NthSmallest(narrow, 20) == narrowExpected[20] && narrowKept == narrowPairs &&
+      narrowLargest == narrowPairs.back().first,
+    "NthSmallest and KeepNearest over a denormal span");
   std::vector<double> none;
   std::vector<double> odd{ 3.0, 1.0, 2.0 }, even{ 4.0, 1.0, 3.0, 2.0 };
   Expect(dmls::Median(none) == 0.0 && dmls::Median(odd) == 2.0 && dmls::Median(even) == 3.0,
