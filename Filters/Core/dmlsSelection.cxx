@@ -20,6 +20,30 @@ int BinOf(double scaled)
 {
   return scaled < Bins - 1 ? static_cast<int>(scaled) : Bins - 1;
 }
+
+// The bin the rank-th smallest (from 0) falls in, with how many values lie
+// in the bins below it and in it.
+template<typename Values, typename BinOfValue>
+int BinOfRank(const Values& values,
+  BinOfValue binOf,
+  std::size_t rank,
+  std::size_t& below,
+  std::size_t& inBin)
+{
+  std::array<std::size_t, Bins> histogram{};
+  for (const auto& value : values)
+  {
+    ++histogram[binOf(value)];
+  }
+  int bin = 0;
+  below = 0;
+  while (below + histogram[bin] <= rank)
+  {
+    below += histogram[bin++];
+  }
+  inBin = histogram[bin];
+  return bin;
+}
 } // namespace
 
 double KeepNearest(std::vector<std::pair<double, KdTree::Index>>& pairs,
@@ -41,25 +65,17 @@ double KeepNearest(std::vector<std::pair<double, KdTree::Index>>& pairs,
     return 0.0;
   }
   const double scale = bound > 0.0 ? Bins / bound : 0.0;
-  auto binOf = [scale](double squared) { return BinOf(squared * scale); };
-  std::array<std::size_t, Bins> histogram{};
-  for (const auto& pair : pairs)
-  {
-    ++histogram[binOf(pair.first)];
-  }
-  int last = 0;
-  std::size_t below = 0;
-  while (below + histogram[last] < count)
-  {
-    below += histogram[last++];
-  }
+  auto binOf = [scale](const std::pair<double, KdTree::Index>& pair)
+  { return BinOf(pair.first * scale); };
+  std::size_t below = 0, lastSize = 0;
+  const int last = BinOfRank(pairs, binOf, count - 1, below, lastSize);
   // Both compactions write every pair and advance only past those they keep.
   thread_local std::vector<std::pair<double, KdTree::Index>> lastBin;
-  lastBin.resize(histogram[last] + 1);
+  lastBin.resize(lastSize + 1);
   std::size_t kept = 0, inLast = 0;
   for (const auto& pair : pairs)
   {
-    const int bin = binOf(pair.first);
+    const int bin = binOf(pair);
     lastBin[inLast] = pair;
     inLast += bin == last ? 1 : 0;
     pairs[kept] = pair;
@@ -92,19 +108,10 @@ double NthSmallest(std::vector<double>& values, std::size_t nth)
   // Monotone in the value (a difference and a product by positive constants
   // round monotonically), so the bins keep the order.
   auto binOf = [low, scale](double value) { return BinOf((value - low) * scale); };
-  std::array<std::size_t, Bins> histogram{};
-  for (double value : values)
-  {
-    ++histogram[binOf(value)];
-  }
-  int at = 0;
-  std::size_t below = 0;
-  while (below + histogram[at] <= nth)
-  {
-    below += histogram[at++];
-  }
+  std::size_t below = 0, atSize = 0;
+  const int at = BinOfRank(values, binOf, nth, below, atSize);
   thread_local std::vector<double> inBin;
-  inBin.resize(histogram[at] + 1);
+  inBin.resize(atSize + 1);
   std::size_t filled = 0;
   for (double value : values)
   {
