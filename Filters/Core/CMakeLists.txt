@@ -5,8 +5,13 @@ add_library(DelaunayMLSCore OBJECT
   dmlsBigBallClassifier.cxx
   dmlsCoconeSurface.cxx
   dmlsDelaunay.cxx
+  dmlsFloatingPoints.cxx
   dmlsKdTree.cxx
   dmlsKernelMLS.cxx
+  dmlsLocalFit.cxx
+  dmlsMlsParameters.cxx
+  dmlsNoiseEstimate.cxx
+  dmlsNormalOrientation.cxx
   dmlsParallel.cxx
   dmlsPipeline.cxx
   dmlsPreparedCloud.cxx
