@@ -15,7 +15,8 @@ add_library(DelaunayMLSCore OBJECT
   dmlsParallel.cxx
   dmlsPipeline.cxx
   dmlsPreparedCloud.cxx
-  dmlsSelection.cxx)
+  dmlsSelection.cxx
+  dmlsSideTests.cxx)
 target_include_directories(DelaunayMLSCore PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 target_link_libraries(DelaunayMLSCore PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads)
 # With TBB, CGAL inserts the points of the Delaunay triangulations on all cores.

@@ -2,20 +2,20 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dmlsKernelMLS.h"
 
-#include "dmlsBigBallClassifier.h"
 #include "dmlsFloatingPoints.h"
 #include "dmlsKdTree.h"
 #include "dmlsLocalFit.h"
 #include "dmlsNormalOrientation.h"
 #include "dmlsParallel.h"
 #include "dmlsSelection.h"
+#include "dmlsSideTests.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <limits>
+#include <memory>
 #include <string>
 
 namespace dmls
@@ -78,28 +78,196 @@ double BoxDiagonal(const std::vector<Vec3>& points)
   }
   return Distance(low, high);
 }
-} // namespace
 
-MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
-  const std::vector<std::array<std::uint32_t, 3>>& triangles,
-  const std::vector<Vec3>& insideDirection,
-  const MlsParameters& parameters,
-  const ProgressCallback& progress,
-  const std::vector<double>& cloudSpacing)
+/**
+ * One run of the Delaunay-kernel MLS: its steps, in order, and the state they
+ * share. The trees hold pointers into SurfacePoints and KeptPoints, so a run
+ * is neither copied nor moved.
+ */
+class DelaunayKernelRun
 {
-  parameters.Validate();
-  const std::size_t n = points.size();
-  MlsResult result;
-  result.Positions = points;
+public:
+  DelaunayKernelRun(const std::vector<Vec3>& points,
+    const std::vector<std::array<std::uint32_t, 3>>& triangles,
+    const std::vector<Vec3>& insideDirection,
+    const MlsParameters& parameters,
+    const ProgressCallback& progress,
+    const std::vector<double>& cloudSpacing)
+    : Points(points)
+    , Triangles(triangles)
+    , InsideDirection(insideDirection)
+    , Parameters(parameters)
+    , Progress(progress)
+    , CloudSpacing(cloudSpacing)
+  {
+  }
+  DelaunayKernelRun(const DelaunayKernelRun&) = delete;
+  DelaunayKernelRun& operator=(const DelaunayKernelRun&) = delete;
+
+  MlsResult Execute();
+
+private:
+  /** The 1-rings and spread radii of the surface vertices; false when there are none. */
+  bool FindSurfaceVertices();
+  /** The cloud's noise, which sets the keep margin and the spread cap. */
+  void EstimateNoiseAndCap();
+  /** P': the points near the preliminary surface. */
+  void SelectNearSurface();
+  /** Gathers the spreads and fits the first pass. */
+  void GatherSpreadsAndFit();
+  /** The later passes, on the same spreads. */
+  void FitLaterPasses();
+  /**
+   * The over-surface test and the layer probe need the sides, so the normals
+   * are oriented before the tests, among every kept point, and stay so.
+   * Returns whether those tests run: not where the noise hides the sides.
+   * Also gives each kept point an inside direction, its nearest surface
+   * vertex's when it has none of its own.
+   */
+  bool OrientForSideTests();
+  /** The outlier tests against the fits. */
+  void RemoveFailedPoints();
+  /** The normals' orientation (unless it ran before the tests) and the floating-point test. */
+  void OrientAndRemoveFloatingPoints();
+  /** Every point removed by any test leaves unmoved, without a fit. */
+  void Finish();
+
+  double KeepRadius(std::uint32_t v) const
+  {
+    return std::max(this->Result.SpreadRadius[v], this->Margin);
+  }
+  bool HasNormal(std::uint32_t v) const
+  {
+    return Dot(this->Result.Normals[v], this->Result.Normals[v]) > 0.5;
+  }
+  void StoreFit(std::size_t k, const LocalFit& fit);
+  /**
+   * The first pass fits each spread as soon as it is gathered, while its
+   * points are still in cache; it reads the input positions.
+   */
+  void FitFirstPass(std::size_t k, std::uint32_t i, std::uint32_t s)
+  {
+    this->StoreFit(k,
+      FitAndProject(this->Points[i],
+        this->Spreads[k],
+        this->Points,
+        this->Result.SpreadRadius[s],
+        this->Parameters,
+        true,
+        this->Noise.Noise));
+  }
+  /**
+   * The graph the orientation runs on: the kept points with a fitted normal,
+   * at their smoothed positions.
+   */
+  void GatherNodes(std::vector<std::uint32_t>& nodes, std::vector<Vec3>& nodePositions) const;
+
+  const std::vector<Vec3>& Points;
+  const std::vector<std::array<std::uint32_t, 3>>& Triangles;
+  const std::vector<Vec3>& InsideDirection;
+  const MlsParameters& Parameters;
+  const ProgressCallback& Progress;
+  const std::vector<double>& CloudSpacing;
+
+  MlsResult Result;
+  /** Per point: its 1-ring on the preliminary surface. */
+  std::vector<std::vector<std::uint32_t>> Ring;
+  std::vector<std::uint32_t> SurfaceVertices;
+  std::vector<Vec3> SurfacePoints;
+  std::unique_ptr<KdTree> SurfaceTree;
+  NoiseEstimate Noise;
+  std::size_t Cap = 0;
+  double Margin = 0.0;
+  bool ResidualTest = false;
+  /** Per point: its nearest surface vertex. */
+  std::vector<std::uint32_t> NearestSurface;
+  std::vector<std::uint32_t> KeptIndices;
+  std::vector<Vec3> KeptPoints;
+  std::unique_ptr<KdTree> KeptTree;
+  /** Jacobi passes: every fit of a pass reads the positions of the previous one. */
+  std::vector<Vec3> Current, Next;
+  std::vector<std::array<double, 6>> Hessians;
+  std::vector<double> LastResidual;
+  /** Per kept point (as KeptIndices orders them): its spread, as indices into Points, for every
+   * pass. */
+  std::vector<std::vector<std::uint32_t>> Spreads;
+  std::vector<double> Displacement, SpreadMovement;
+  std::vector<Vec3> Inside;
+  /** Per point: whether the orientation before the tests flipped it; empty when it did not run. */
+  std::vector<std::uint8_t> FlippedEarly;
+};
+
+void DelaunayKernelRun::StoreFit(std::size_t k, const LocalFit& fit)
+{
+  MlsResult& result = this->Result;
+  const bool residualTest = this->ResidualTest;
+  auto& keptIndices = this->KeptIndices;
+  auto& next = this->Next;
+  auto& hessians = this->Hessians;
+  auto& spreads = this->Spreads;
+  auto& lastResidual = this->LastResidual;
+  const std::uint32_t i = keptIndices[k];
+  next[i] = fit.Position;
+  result.Normals[i] = fit.Normal;
+  result.FitDegree[i] = fit.Degree;
+  if (residualTest)
+  {
+    lastResidual[i] = fit.Residual;
+  }
+  result.SpreadSize[i] = static_cast<std::int32_t>(spreads[k].size());
+  if (!hessians.empty())
+  {
+    hessians[i] = fit.Hessian;
+  }
+}
+
+void DelaunayKernelRun::GatherNodes(std::vector<std::uint32_t>& nodes,
+  std::vector<Vec3>& nodePositions) const
+{
+  for (std::uint32_t i : this->KeptIndices)
+  {
+    if (this->Result.Kept[i] && this->HasNormal(i))
+    {
+      nodes.push_back(i);
+      nodePositions.push_back(this->Current[i]);
+    }
+  }
+}
+
+MlsResult DelaunayKernelRun::Execute()
+{
+  const std::size_t n = this->Points.size();
+  MlsResult& result = this->Result;
+  result.Positions = this->Points;
   result.Normals.assign(n, Vec3{ 0.0, 0.0, 0.0 });
   result.SpreadRadius.assign(n, 0.0);
   result.SpreadSize.assign(n, 0);
   result.FitDegree.assign(n, 0);
   result.Kept.assign(n, 0);
   result.OnSurface.assign(n, 0);
+  if (this->FindSurfaceVertices())
+  {
+    this->EstimateNoiseAndCap();
+    this->SelectNearSurface();
+    this->GatherSpreadsAndFit();
+    this->FitLaterPasses();
+    this->RemoveFailedPoints();
+    this->OrientAndRemoveFloatingPoints();
+    this->Finish();
+  }
+  return std::move(this->Result);
+}
 
-  // 1-rings and spread radii of the surface vertices.
-  std::vector<std::vector<std::uint32_t>> ring(n);
+bool DelaunayKernelRun::FindSurfaceVertices()
+{
+  const std::vector<Vec3>& points = this->Points;
+  const auto& triangles = this->Triangles;
+  const MlsParameters& parameters = this->Parameters;
+  const std::size_t n = this->Points.size();
+  MlsResult& result = this->Result;
+  auto& ring = this->Ring;
+  auto& surfaceVertices = this->SurfaceVertices;
+  ring.assign(n, {});
   for (const auto& t : triangles)
   {
     for (int k = 0; k < 3; ++k)
@@ -108,7 +276,6 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       ring[t[k]].push_back(t[(k + 2) % 3]);
     }
   }
-  std::vector<std::uint32_t> surfaceVertices;
   for (std::uint32_t v = 0; v < n; ++v)
   {
     auto& r = ring[v];
@@ -133,7 +300,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   if (surfaceVertices.empty())
   {
     result.Warnings.push_back("the preliminary surface has no edge: the points are left unchanged");
-    return result;
+    return false;
   }
   if (parameters.RadiusClamp > 0.0)
   {
@@ -148,12 +315,20 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       result.SpreadRadius[v] = std::min(result.SpreadRadius[v], limit);
     }
   }
+  return true;
+}
 
-  // The cloud's noise sets the keep margin and the spread cap.
-  NoiseEstimate noise;
-  std::size_t cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
+void DelaunayKernelRun::EstimateNoiseAndCap()
+{
+  const std::vector<Vec3>& points = this->Points;
+  const MlsParameters& parameters = this->Parameters;
+  MlsResult& result = this->Result;
+  NoiseEstimate& noise = this->Noise;
+  std::size_t& cap = this->Cap;
+  cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
   const bool capFollowsNoise = cap > 0 && parameters.SpreadSizeNoiseFactor > 0.0;
-  const bool residualTest = parameters.MaximumResidualNoiseWidths > 0.0 && parameters.Passes >= 2;
+  this->ResidualTest = parameters.MaximumResidualNoiseWidths > 0.0 && parameters.Passes >= 2;
+  const bool residualTest = this->ResidualTest;
   if (capFollowsNoise || parameters.KeepNoiseWidths > 0.0 ||
     parameters.MaximumMoveNoiseWidths > 0.0 || residualTest ||
     (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
@@ -176,22 +351,32 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   result.SpreadCap = cap;
   // Where the noise is thick against the spacing, the band reaches beyond the
   // spread radius of its surface vertex; the margin keeps its tails.
-  const double margin = parameters.KeepNoiseWidths * noise.Noise;
-  auto keepRadius = [&](std::uint32_t v) { return std::max(result.SpreadRadius[v], margin); };
+  this->Margin = parameters.KeepNoiseWidths * noise.Noise;
+}
 
-  // P': the points near the preliminary surface.
-  std::vector<Vec3> surfacePoints;
+void DelaunayKernelRun::SelectNearSurface()
+{
+  const std::vector<Vec3>& points = this->Points;
+  const MlsParameters& parameters = this->Parameters;
+  const ProgressCallback& progress = this->Progress;
+  const std::size_t n = this->Points.size();
+  MlsResult& result = this->Result;
+  auto& surfaceVertices = this->SurfaceVertices;
+  auto& surfacePoints = this->SurfacePoints;
+  auto& nearestSurface = this->NearestSurface;
+  auto& keptIndices = this->KeptIndices;
   for (std::uint32_t v : surfaceVertices)
   {
     surfacePoints.push_back(points[v]);
   }
-  const KdTree surfaceTree(surfacePoints, parameters.Threads);
+  this->SurfaceTree = std::make_unique<KdTree>(surfacePoints, parameters.Threads);
+  const KdTree& surfaceTree = *this->SurfaceTree;
   double largestRadius = 0.0;
   for (std::uint32_t v : surfaceVertices)
   {
-    largestRadius = std::max(largestRadius, keepRadius(v));
+    largestRadius = std::max(largestRadius, this->KeepRadius(v));
   }
-  std::vector<std::uint32_t> nearestSurface(n, 0);
+  nearestSurface.assign(n, 0);
   ParallelFor(
     n,
     parameters.Threads,
@@ -205,7 +390,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         surfaceTree.KNearestNear(points[i], 1, nearest, -1, reach);
         const double d2 = nearest[0].first;
         nearestSurface[i] = surfaceVertices[nearest[0].second];
-        const double r = keepRadius(nearestSurface[i]);
+        const double r = this->KeepRadius(nearestSurface[i]);
         if (result.OnSurface[i] || d2 <= r * r)
         {
           result.Kept[i] = 1;
@@ -218,7 +403,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           for (KdTree::Index h : hits)
           {
             const std::uint32_t v = surfaceVertices[h];
-            const double rv = keepRadius(v);
+            const double rv = this->KeepRadius(v);
             if (SquaredDistance(points[v], points[i]) <= rv * rv)
             {
               result.Kept[i] = 1;
@@ -229,7 +414,6 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       }
     },
     SubRange(progress, 0.0, 0.2));
-  std::vector<std::uint32_t> keptIndices;
   for (std::uint32_t i = 0; i < n; ++i)
   {
     if (result.Kept[i])
@@ -237,48 +421,41 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       keptIndices.push_back(i);
     }
   }
-  std::vector<Vec3> keptPoints;
+  std::vector<Vec3>& keptPoints = this->KeptPoints;
   keptPoints.reserve(keptIndices.size());
   for (std::uint32_t i : keptIndices)
   {
     keptPoints.push_back(points[i]);
   }
-  const KdTree keptTree(keptPoints, parameters.Threads);
+  this->KeptTree = std::make_unique<KdTree>(keptPoints, parameters.Threads);
+}
 
+void DelaunayKernelRun::GatherSpreadsAndFit()
+{
+  const std::vector<Vec3>& points = this->Points;
+  const MlsParameters& parameters = this->Parameters;
+  const ProgressCallback& progress = this->Progress;
+  const std::size_t n = this->Points.size();
+  MlsResult& result = this->Result;
+  auto& ring = this->Ring;
+  const std::size_t cap = this->Cap;
+  const bool residualTest = this->ResidualTest;
+  auto& nearestSurface = this->NearestSurface;
+  auto& keptIndices = this->KeptIndices;
+  const KdTree& keptTree = *this->KeptTree;
+  auto& current = this->Current;
+  auto& next = this->Next;
+  auto& hessians = this->Hessians;
+  auto& spreads = this->Spreads;
+  auto& lastResidual = this->LastResidual;
   // Jacobi passes: every fit of a pass reads the positions of the previous one.
-  std::vector<Vec3> current = points;
-  std::vector<Vec3> next = points;
-  std::vector<std::array<double, 6>> hessians(
-    parameters.RemoveFloatingPoints ? n : 0, std::array<double, 6>{});
-  std::vector<double> lastResidual(residualTest ? n : 0, -1.0);
+  current = points;
+  next = points;
+  hessians.assign(parameters.RemoveFloatingPoints ? n : 0, std::array<double, 6>{});
+  lastResidual.assign(residualTest ? n : 0, -1.0);
   const double passShare = 0.6 / parameters.Passes;
-  const bool sameSide = parameters.SameSideTolerance > 0.0;
   // Spreads (as indices into `points`), stored once and reused by every pass.
-  std::vector<std::vector<std::uint32_t>> spreads(keptIndices.size());
-  auto storeFit = [&](std::size_t k, const LocalFit& fit)
-  {
-    const std::uint32_t i = keptIndices[k];
-    next[i] = fit.Position;
-    result.Normals[i] = fit.Normal;
-    result.FitDegree[i] = fit.Degree;
-    if (residualTest)
-    {
-      lastResidual[i] = fit.Residual;
-    }
-    result.SpreadSize[i] = static_cast<std::int32_t>(spreads[k].size());
-    if (!hessians.empty())
-    {
-      hessians[i] = fit.Hessian;
-    }
-  };
-  // The first pass fits each spread as soon as it is gathered, while its
-  // points are still in cache; it reads the input positions.
-  auto firstPass = [&](std::size_t k, std::uint32_t i, std::uint32_t s)
-  {
-    storeFit(k,
-      FitAndProject(
-        points[i], spreads[k], points, result.SpreadRadius[s], parameters, true, noise.Noise));
-  };
+  spreads.assign(keptIndices.size(), {});
   ParallelFor(
     keptIndices.size(),
     parameters.Threads,
@@ -303,7 +480,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
             }
           }
           std::sort(spread.begin(), spread.end());
-          firstPass(k, i, i);
+          this->FitFirstPass(k, i, i);
           continue;
         }
         const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
@@ -357,12 +534,28 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
         {
           spread.push_back(keptIndices[h]);
         }
-        firstPass(k, i, s);
+        this->FitFirstPass(k, i, s);
       }
     },
     SubRange(progress, 0.2, 0.3 + passShare));
   current.swap(next);
+}
 
+void DelaunayKernelRun::FitLaterPasses()
+{
+  const std::vector<Vec3>& points = this->Points;
+  const MlsParameters& parameters = this->Parameters;
+  const ProgressCallback& progress = this->Progress;
+  const std::size_t n = this->Points.size();
+  MlsResult& result = this->Result;
+  const NoiseEstimate& noise = this->Noise;
+  auto& nearestSurface = this->NearestSurface;
+  auto& keptIndices = this->KeptIndices;
+  auto& current = this->Current;
+  auto& next = this->Next;
+  auto& spreads = this->Spreads;
+  const double passShare = 0.6 / parameters.Passes;
+  const bool sameSide = parameters.SameSideTolerance > 0.0;
   std::vector<Vec3> previousNormals;
   std::vector<double> movedSoFar;
   for (int pass = 1; pass < parameters.Passes; ++pass)
@@ -431,7 +624,7 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
               }
             }
           }
-          storeFit(k,
+          this->StoreFit(k,
             FitAndProject(
               current[i], *spread, current, result.SpreadRadius[s], parameters, true, noise.Noise));
         }
@@ -439,8 +632,72 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       SubRange(progress, 0.3 + pass * passShare, 0.3 + (pass + 1) * passShare));
     current.swap(next);
   }
+}
 
-  std::vector<double> displacement, spreadMovement;
+bool DelaunayKernelRun::OrientForSideTests()
+{
+  const std::vector<Vec3>& insideDirection = this->InsideDirection;
+  const MlsParameters& parameters = this->Parameters;
+  const std::size_t n = this->Points.size();
+  MlsResult& result = this->Result;
+  auto& inside = this->Inside;
+  const auto& keptIndices = this->KeptIndices;
+  const auto& nearestSurface = this->NearestSurface;
+  // A point off the surface takes its nearest surface vertex's inside direction.
+  inside.assign(insideDirection.empty() ? 0 : n, Vec3{ 0.0, 0.0, 0.0 });
+  if (!insideDirection.empty())
+  {
+    for (std::uint32_t i : keptIndices)
+    {
+      const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
+      inside[i] = Norm(insideDirection[i]) > 0.0 ? insideDirection[i] : insideDirection[s];
+    }
+  }
+  bool sideTests = (parameters.OverSurfaceVotes > 0 || parameters.LayerProbeVotes > 0) &&
+    parameters.MaximumMoveNoiseWidths > 0.0 && this->Noise.Noise > 0.0 && !insideDirection.empty();
+  if (sideTests)
+  {
+    const std::vector<Vec3>& points = this->Points;
+    auto& flippedEarly = this->FlippedEarly;
+    std::vector<std::uint32_t> nodes;
+    std::vector<Vec3> nodePositions;
+    this->GatherNodes(nodes, nodePositions);
+    const KdTree nodeTree(nodePositions, parameters.Threads);
+    const std::vector<std::uint8_t> flipped = OrientAlongSpanningTree(
+      nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
+    flippedEarly.assign(n, 0);
+    for (std::size_t a = 0; a < nodes.size(); ++a)
+    {
+      flippedEarly[nodes[a]] = flipped[a];
+    }
+    // Where the noise hides the sides (a blob, a needle), outside means nothing.
+    result.Unresolved = MeasureUnresolvedNoise(
+      nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads);
+    sideTests = result.Unresolved.Share <= UnresolvedNoise::WarningShare;
+  }
+  return sideTests;
+}
+
+void DelaunayKernelRun::RemoveFailedPoints()
+{
+  const std::vector<Vec3>& points = this->Points;
+  const MlsParameters& parameters = this->Parameters;
+  const ProgressCallback& progress = this->Progress;
+  MlsResult& result = this->Result;
+  auto& surfaceVertices = this->SurfaceVertices;
+  auto& surfacePoints = this->SurfacePoints;
+  const KdTree& surfaceTree = *this->SurfaceTree;
+  const NoiseEstimate& noise = this->Noise;
+  const bool residualTest = this->ResidualTest;
+  auto& nearestSurface = this->NearestSurface;
+  auto& keptIndices = this->KeptIndices;
+  const KdTree& keptTree = *this->KeptTree;
+  auto& current = this->Current;
+  auto& spreads = this->Spreads;
+  auto& spreadMovement = this->SpreadMovement;
+  auto& displacement = this->Displacement;
+  auto& lastResidual = this->LastResidual;
+  const std::vector<double>& cloudSpacing = this->CloudSpacing;
   if (parameters.ResidualThreshold > 0.0 || parameters.RemoveFloatingPoints)
   {
     MeasureMovement(
@@ -456,382 +713,33 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   // 5-10 noise widths off hides under the larger one.
   const double overSurfaceLimit =
     parameters.MaximumMoveNoiseWidths * (noise.LocalNoise > 0.0 ? noise.LocalNoise : noise.Noise);
-  std::vector<Vec3> inside(insideDirection.empty() ? 0 : n, Vec3{ 0.0, 0.0, 0.0 });
-  if (!insideDirection.empty())
-  {
-    for (std::uint32_t i : keptIndices)
-    {
-      const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
-      inside[i] = Norm(insideDirection[i]) > 0.0 ? insideDirection[i] : insideDirection[s];
-    }
-  }
-  auto hasNormal = [&](std::uint32_t v) { return Dot(result.Normals[v], result.Normals[v]) > 0.5; };
-  // The graph the orientation runs on: the kept points with a fitted normal,
-  // at their smoothed positions.
-  auto gatherNodes = [&](std::vector<std::uint32_t>& nodes, std::vector<Vec3>& nodePositions)
-  {
-    for (std::uint32_t i : keptIndices)
-    {
-      if (result.Kept[i] && hasNormal(i))
-      {
-        nodes.push_back(i);
-        nodePositions.push_back(current[i]);
-      }
-    }
-  };
-  // The over-surface test and the layer probe need the sides, so the normals
-  // are oriented before the tests, among every kept point, and stay so.
-  bool sideTests = (parameters.OverSurfaceVotes > 0 || parameters.LayerProbeVotes > 0) &&
-    parameters.MaximumMoveNoiseWidths > 0.0 && noiseKnown && !insideDirection.empty();
-  std::vector<std::uint8_t> flippedEarly;
-  if (sideTests)
-  {
-    std::vector<std::uint32_t> nodes;
-    std::vector<Vec3> nodePositions;
-    gatherNodes(nodes, nodePositions);
-    const KdTree nodeTree(nodePositions, parameters.Threads);
-    const std::vector<std::uint8_t> flipped = OrientAlongSpanningTree(
-      nodes, nodePositions, nodeTree, result.Normals, inside, parameters.Threads);
-    flippedEarly.assign(n, 0);
-    for (std::size_t a = 0; a < nodes.size(); ++a)
-    {
-      flippedEarly[nodes[a]] = flipped[a];
-    }
-    // Where the noise hides the sides (a blob, a needle), outside means nothing.
-    result.Unresolved = MeasureUnresolvedNoise(
-      nodes, nodePositions, nodeTree, result.Normals, points, parameters.Threads);
-    sideTests = result.Unresolved.Share <= UnresolvedNoise::WarningShare;
-  }
-  const bool orientedEarly = !flippedEarly.empty();
+  const bool sideTests = this->OrientForSideTests();
   const bool overSurfaceTest = sideTests && parameters.OverSurfaceVotes > 0;
   const bool layerProbe = sideTests && parameters.LayerProbeVotes > 0;
   if (progress && !progress(0.9))
   {
     throw AbortedError();
   }
-  // Each surface vertex's nearest surface vertices, found once: those of a
-  // point's nearest surface vertex screen it at a query per vertex, not per point.
-  const std::size_t askedVertices = std::min<std::size_t>(
-    static_cast<std::size_t>(MlsParameters::OverSurfaceNeighbors), surfaceVertices.size() - 1);
-  std::vector<std::uint32_t> vertexNeighbors, surfaceIndex;
-  if (overSurfaceTest)
-  {
-    surfaceIndex.assign(n, 0);
-    for (std::size_t a = 0; a < surfaceVertices.size(); ++a)
-    {
-      surfaceIndex[surfaceVertices[a]] = static_cast<std::uint32_t>(a);
-    }
-    vertexNeighbors.assign(surfaceVertices.size() * askedVertices, 0);
-    ParallelFor(surfaceVertices.size(),
-      parameters.Threads,
-      [&](std::size_t begin, std::size_t end)
-      {
-        std::vector<std::pair<double, KdTree::Index>> found;
-        double reach = 0.0;
-        for (std::size_t a = begin; a < end; ++a)
-        {
-          surfaceTree.KNearestNear(
-            surfacePoints[a], askedVertices, found, static_cast<std::int64_t>(a), reach);
-          for (std::size_t t = 0; t < askedVertices; ++t)
-          {
-            vertexNeighbors[a * askedVertices + t] =
-              surfaceVertices[t < found.size() ? found[t].second : a];
-          }
-        }
-      },
-      {});
-  }
-  // Over the surface: outside the tangent planes of many surface vertices
-  // near it. Its input position lies between one and
-  // OverSurfaceHeightRange times the limit out, each vertex seeing it more
-  // above than beside it (a plane's sag over a curved surface grows sideways,
-  // a floating point's height does not); its smoothed position still lies
-  // half the limit out, since the fit pulls a layer toward the sheet beneath.
-  // sideOf is +1 when vertex v sees point i so outside its plane, -1 so inside
-  // (the layer probe asks both), 0 otherwise.
-  auto sideOf = [&](std::uint32_t i, std::uint32_t v)
-  {
-    if (v == i || !hasNormal(v))
-    {
-      return 0;
-    }
-    const Vec3 offset = points[i] - current[v];
-    const double signedHeight = Dot(result.Normals[v], offset);
-    const double side = signedHeight < 0.0 ? -1.0 : 1.0;
-    const double height = side * signedHeight;
-    return height > overSurfaceLimit &&
-        height < MlsParameters::OverSurfaceHeightRange * overSurfaceLimit &&
-        Dot(offset, offset) <= 2.0 * height * height &&
-        side * Dot(result.Normals[v], current[i] - current[v]) > 0.5 * overSurfaceLimit
-      ? static_cast<int>(side)
-      : 0;
-  };
-  auto votesOver = [&](std::uint32_t i, std::uint32_t v) { return sideOf(i, v) > 0; };
-  // The neighbours of the point's nearest surface vertex screen first (half
-  // the votes among them); only the few points that pass search their own.
-  auto floatsOverSurface =
-    [&](std::uint32_t i, std::vector<std::pair<double, KdTree::Index>>& nearestVertices)
-  {
-    const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
-    const std::size_t a = surfaceIndex[s];
-    int screen = votesOver(i, s) ? 1 : 0;
-    for (std::size_t t = 0; t < askedVertices; ++t)
-    {
-      screen += votesOver(i, vertexNeighbors[a * askedVertices + t]) ? 1 : 0;
-    }
-    if (2 * screen < parameters.OverSurfaceVotes)
-    {
-      return false;
-    }
-    surfaceTree.KNearest(current[i],
-      static_cast<std::size_t>(MlsParameters::OverSurfaceNeighbors) + (result.OnSurface[i] ? 1 : 0),
-      nearestVertices);
-    int votes = 0;
-    for (const auto& hit : nearestVertices)
-    {
-      if (votesOver(i, surfaceVertices[hit.second]) && ++votes >= parameters.OverSurfaceVotes)
-      {
-        return true;
-      }
-    }
-    return false;
-  };
-  // The layer probe's spacing: the whole cloud's 5-nearest spacing, as a
-  // median over each surface vertex's spread (a point's own is taken the
-  // same way, once, when a probe first asks for it).
-  std::vector<double> measuredSpacing;
-  const std::vector<double>& allSpacing = layerProbe
-    ? CloudSpacing(points, cloudSpacing, parameters.Threads, measuredSpacing)
-    : cloudSpacing;
-  std::vector<std::uint32_t> keptSlot;
-  std::vector<double> vertexSpacing;
-  // Each kept point's, cached: both probes ask for it, and the surface
-  // vertices' are all taken. Only the thread handling a point writes its slot.
-  std::vector<double> keptSpacing;
-  auto spreadSpacing = [&](std::uint32_t i, std::vector<double>& values)
-  {
-    double& spacing = keptSpacing[keptSlot[i]];
-    if (spacing < 0.0)
-    {
-      values.clear();
-      for (std::uint32_t j : spreads[keptSlot[i]])
-      {
-        values.push_back(allSpacing[j]);
-      }
-      spacing = values.empty() ? allSpacing[i] : Median(values);
-    }
-    return spacing;
-  };
-  if (layerProbe)
-  {
-    keptSpacing.assign(keptIndices.size(), -1.0);
-    keptSlot.assign(n, 0);
-    for (std::size_t k = 0; k < keptIndices.size(); ++k)
-    {
-      keptSlot[keptIndices[k]] = static_cast<std::uint32_t>(k);
-    }
-    vertexSpacing.assign(surfaceVertices.size(), 0.0);
-    ParallelFor(surfaceVertices.size(),
-      parameters.Threads,
-      [&](std::size_t begin, std::size_t end)
-      {
-        std::vector<double> values;
-        for (std::size_t a = begin; a < end; ++a)
-        {
-          vertexSpacing[a] = result.Kept[surfaceVertices[a]]
-            ? spreadSpacing(surfaceVertices[a], values)
-            : std::numeric_limits<double>::infinity();
-        }
-      },
-      {});
-  }
-  // The surface vertices near the point's normal line, a few widths away on
-  // either side, in one range query per side around the middle of the span.
-  auto nextToDenserSheet =
-    [&](std::uint32_t i, std::vector<KdTree::Index>& hits, std::vector<double>& values)
-  {
-    if (!hasNormal(i))
-    {
-      return false;
-    }
-    const double width = overSurfaceLimit / parameters.MaximumMoveNoiseWidths;
-    const double nearest = MlsParameters::LayerProbeNearWidths * width;
-    const double farthest = MlsParameters::OverSurfaceHeightRange * overSurfaceLimit;
-    const double lateral = MlsParameters::LayerProbeRadiusWidths * width;
-    const double half = 0.5 * (farthest - nearest);
-    double ownSpacing = -1.0;
-    for (double way : { -1.0, 1.0 })
-    {
-      const Vec3 along = way * result.Normals[i];
-      surfaceTree.WithinRadiusUnordered(current[i] + (0.5 * (nearest + farthest)) * along,
-        std::sqrt(half * half + lateral * lateral),
-        hits);
-      int votes = 0;
-      for (KdTree::Index h : hits)
-      {
-        const std::uint32_t v = surfaceVertices[h];
-        const Vec3 d = current[v] - current[i];
-        const double depth = Dot(d, along);
-        const int side =
-          depth < nearest || depth > farthest || Dot(d, d) - depth * depth > lateral * lateral
-          ? 0
-          : sideOf(i, v);
-        if (side == 0)
-        {
-          continue;
-        }
-        if (ownSpacing < 0.0)
-        {
-          ownSpacing = spreadSpacing(i, values);
-        }
-        const double ratio = side > 0 ? MlsParameters::LayerProbeDensityRatio
-                                      : MlsParameters::LayerProbeFacingAwayDensityRatio;
-        if (ownSpacing > ratio * vertexSpacing[h] && ++votes >= parameters.LayerProbeVotes)
-        {
-          return true;
-        }
-      }
-    }
-    return false;
-  };
-  // The same probe along the surface vertices' own normals: a layer's points
-  // fit a thick sheet, so their normals tilt, but those of the sheet beneath
-  // do not. Each vertex looks out both ways along its normal for the kept
-  // points whose input position its normal line passes within
-  // LayerNormalRadiusWidths, one to OverSurfaceHeightRange times the limit
-  // away (as sideOf asks). A point that enough vertices of one side see so
-  // goes when it is sparser than their median spacing by the side's ratio,
-  // and when a gap parts it from them: a layer floats, while a crease or a
-  // fold of the surface reaches the point through the space between.
-  std::vector<std::uint8_t> overDenserSheet;
-  if (layerProbe)
-  {
-    const double width = overSurfaceLimit / parameters.MaximumMoveNoiseWidths;
-    const double lateral = MlsParameters::LayerNormalRadiusWidths * width;
-    const double middle = 0.5 * (1.0 + MlsParameters::OverSurfaceHeightRange) * overSurfaceLimit;
-    const double halfSpan = 0.5 * (MlsParameters::OverSurfaceHeightRange - 1.0) * overSurfaceLimit;
-    const double reach = std::sqrt(halfSpan * halfSpan + lateral * lateral);
-    // seen[a]: the kept points (slot, side) that surface vertex a sees so.
-    std::vector<std::vector<std::pair<std::uint32_t, std::int8_t>>> seen(surfaceVertices.size());
-    ParallelFor(surfaceVertices.size(),
-      parameters.Threads,
-      [&](std::size_t begin, std::size_t end)
-      {
-        std::vector<KdTree::Index> hits;
-        for (std::size_t a = begin; a < end; ++a)
-        {
-          const std::uint32_t v = surfaceVertices[a];
-          if (!hasNormal(v))
-          {
-            continue;
-          }
-          for (const int way : { -1, 1 })
-          {
-            keptTree.WithinRadiusUnordered(
-              current[v] + (way * middle) * result.Normals[v], reach, hits);
-            for (KdTree::Index k : hits)
-            {
-              const Vec3 offset = points[keptIndices[k]] - current[v];
-              const double height = Dot(offset, result.Normals[v]);
-              if (Dot(offset, offset) - height * height <= lateral * lateral &&
-                sideOf(keptIndices[k], v) == way)
-              {
-                seen[a].emplace_back(static_cast<std::uint32_t>(k), static_cast<std::int8_t>(way));
-              }
-            }
-          }
-        }
-      },
-      {});
-    // Regrouped per point and side (slot 2k + 1 when outside), in vertex order.
-    auto slotOf = [](const std::pair<std::uint32_t, std::int8_t>& hit)
-    { return 2 * static_cast<std::size_t>(hit.first) + (hit.second > 0 ? 1 : 0); };
-    std::vector<std::uint32_t> first(2 * keptIndices.size() + 1, 0);
-    for (const auto& list : seen)
-    {
-      for (const auto& hit : list)
-      {
-        ++first[slotOf(hit) + 1];
-      }
-    }
-    for (std::size_t c = 1; c < first.size(); ++c)
-    {
-      first[c] += first[c - 1];
-    }
-    std::vector<std::uint32_t> seers(first.back());
-    {
-      std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
-      for (std::size_t a = 0; a < seen.size(); ++a)
-      {
-        for (const auto& hit : seen[a])
-        {
-          seers[fill[slotOf(hit)]++] = static_cast<std::uint32_t>(a);
-        }
-      }
-    }
-    seen = {};
-    // The gap: the kept points within one width of the midpoint between
-    // vertex and point, against those within one width of the vertex.
-    auto partedByGap = [&](std::uint32_t v, std::uint32_t i, std::vector<KdTree::Index>& found)
-    {
-      keptTree.WithinRadiusUnordered(0.5 * (current[v] + points[i]), width, found);
-      const double between = static_cast<double>(found.size());
-      keptTree.WithinRadiusUnordered(current[v], width, found);
-      return between <= MlsParameters::LayerNormalGapShare * static_cast<double>(found.size());
-    };
-    overDenserSheet.assign(keptIndices.size(), 0);
-    ParallelFor(keptIndices.size(),
-      parameters.Threads,
-      [&](std::size_t begin, std::size_t end)
-      {
-        std::vector<double> values, theirs;
-        std::vector<KdTree::Index> found;
-        const auto votes = static_cast<std::uint32_t>(parameters.LayerProbeVotes);
-        for (std::size_t k = begin; k < end; ++k)
-        {
-          const std::uint32_t i = keptIndices[k];
-          double ownSpacing = -1.0;
-          for (std::size_t outside = 0; outside < 2 && !overDenserSheet[k]; ++outside)
-          {
-            const std::uint32_t from = first[2 * k + outside], to = first[2 * k + outside + 1];
-            if (to - from < votes)
-            {
-              continue;
-            }
-            if (ownSpacing < 0.0)
-            {
-              ownSpacing = spreadSpacing(i, values);
-            }
-            theirs.clear();
-            for (std::uint32_t c = from; c < to; ++c)
-            {
-              theirs.push_back(vertexSpacing[seers[c]]);
-            }
-            const double ratio = outside ? MlsParameters::LayerNormalDensityRatio
-                                         : MlsParameters::LayerProbeFacingAwayDensityRatio;
-            if (!(ownSpacing > ratio * Median(theirs)))
-            {
-              continue;
-            }
-            std::uint32_t parted = 0;
-            for (std::uint32_t c = from; c < to && parted < votes; ++c)
-            {
-              parted += partedByGap(surfaceVertices[seers[c]], i, found) ? 1 : 0;
-            }
-            overDenserSheet[k] = parted >= votes ? 1 : 0;
-          }
-        }
-      },
-      {});
-  }
+  const SideTestInput sideInput{ points,
+    current,
+    result.Normals,
+    result.OnSurface,
+    result.Kept,
+    nearestSurface,
+    surfaceVertices,
+    surfacePoints,
+    surfaceTree,
+    keptIndices,
+    keptTree,
+    spreads,
+    cloudSpacing };
+  const SideTests sides(sideInput, parameters, overSurfaceLimit, overSurfaceTest, layerProbe);
   std::vector<std::uint8_t> removed(keptIndices.size(), 0);
   ParallelFor(keptIndices.size(),
     parameters.Threads,
     [&](std::size_t begin, std::size_t end)
     {
-      std::vector<std::pair<double, KdTree::Index>> nearestVertices;
-      std::vector<KdTree::Index> probeHits;
-      std::vector<double> probeValues;
+      SideTests::Scratch scratch;
       for (std::size_t k = begin; k < end; ++k)
       {
         const std::uint32_t i = keptIndices[k];
@@ -854,23 +762,22 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
           auto farAbove = [&](std::uint32_t v)
           { return std::abs(Dot(result.Normals[v], points[i] - current[v])) > moveLimit; };
           const std::uint32_t nearest = nearestSurface[i];
-          if (!movedTooFar && !result.OnSurface[i] && hasNormal(nearest) && farAbove(nearest))
+          if (!movedTooFar && !result.OnSurface[i] && this->HasNormal(nearest) && farAbove(nearest))
           {
             // A vertex without a fitted normal has no say.
-            surfaceTree.KNearest(points[i], 3, nearestVertices);
-            movedTooFar = std::all_of(nearestVertices.begin(),
-              nearestVertices.end(),
+            surfaceTree.KNearest(points[i], 3, scratch.Nearest);
+            movedTooFar = std::all_of(scratch.Nearest.begin(),
+              scratch.Nearest.end(),
               [&](const std::pair<double, KdTree::Index>& hit)
               {
                 const std::uint32_t v = surfaceVertices[hit.second];
-                return !hasNormal(v) || farAbove(v);
+                return !this->HasNormal(v) || farAbove(v);
               });
           }
         }
-        const bool overSurface =
-          !movedTooFar && overSurfaceTest && floatsOverSurface(i, nearestVertices);
-        const bool besideDenserSheet = !movedTooFar && !overSurface && layerProbe &&
-          (overDenserSheet[k] || nextToDenserSheet(i, probeHits, probeValues));
+        const bool overSurface = !movedTooFar && sides.FloatsOverSurface(i, scratch);
+        const bool besideDenserSheet =
+          !movedTooFar && !overSurface && sides.BesideDenserSheet(k, scratch);
         removed[k] =
           offItsFit || inThickLayer || movedTooFar || overSurface || besideDenserSheet ? 1 : 0;
       }
@@ -887,7 +794,8 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   {
     throw AbortedError();
   }
-
+  // The points that stay take their smoothed positions; those off the surface
+  // the spread radius of their surface vertex.
   for (std::uint32_t i : keptIndices)
   {
     if (!result.Kept[i])
@@ -901,6 +809,19 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       result.SpreadRadius[i] = result.SpreadRadius[s];
     }
   }
+}
+
+void DelaunayKernelRun::OrientAndRemoveFloatingPoints()
+{
+  const std::vector<Vec3>& points = this->Points;
+  const std::vector<Vec3>& insideDirection = this->InsideDirection;
+  const MlsParameters& parameters = this->Parameters;
+  const ProgressCallback& progress = this->Progress;
+  MlsResult& result = this->Result;
+  auto& hessians = this->Hessians;
+  auto& spreadMovement = this->SpreadMovement;
+  auto& inside = this->Inside;
+  auto& flippedEarly = this->FlippedEarly;
   if (parameters.RemoveFloatingPoints && insideDirection.empty())
   {
     result.Warnings.push_back("RemoveFloatingPoints needs the inside directions of the ball "
@@ -910,13 +831,14 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   // them), the noise measure (likewise) and the floating-point test search
   // the same tree. The few points the tests removed do not change the share
   // measured before them, so it is not measured again.
+  const bool orientedEarly = !flippedEarly.empty();
   const bool graphAfterTests =
     !insideDirection.empty() && (!orientedEarly || parameters.RemoveFloatingPoints);
   std::vector<std::uint32_t> nodes;
   std::vector<Vec3> nodePositions;
   if (graphAfterTests)
   {
-    gatherNodes(nodes, nodePositions);
+    this->GatherNodes(nodes, nodePositions);
   }
   const KdTree nodeTree(nodePositions, parameters.Threads);
   if (!insideDirection.empty())
@@ -979,6 +901,14 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
       }
     }
   }
+}
+
+void DelaunayKernelRun::Finish()
+{
+  const std::vector<Vec3>& points = this->Points;
+  const ProgressCallback& progress = this->Progress;
+  const std::size_t n = this->Points.size();
+  MlsResult& result = this->Result;
   // Every point removed by any test leaves unmoved, without a fit.
   for (std::uint32_t i = 0; i < n; ++i)
   {
@@ -994,7 +924,20 @@ MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
   {
     throw AbortedError();
   }
-  return result;
+}
+
+} // namespace
+
+MlsResult SmoothWithDelaunayKernel(const std::vector<Vec3>& points,
+  const std::vector<std::array<std::uint32_t, 3>>& triangles,
+  const std::vector<Vec3>& insideDirection,
+  const MlsParameters& parameters,
+  const ProgressCallback& progress,
+  const std::vector<double>& cloudSpacing)
+{
+  parameters.Validate();
+  DelaunayKernelRun run(points, triangles, insideDirection, parameters, progress, cloudSpacing);
+  return run.Execute();
 }
 
 MlsResult SmoothWithNearestNeighbors(const std::vector<Vec3>& points,
