@@ -6,6 +6,7 @@
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
+#include "dmlsSelection.h"
 
 #include <algorithm>
 #include <chrono>
@@ -20,17 +21,6 @@ namespace dmls
 namespace
 {
 constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
-
-double Median(std::vector<double> values)
-{
-  if (values.empty())
-  {
-    return 0.0;
-  }
-  const std::size_t mid = values.size() / 2;
-  std::nth_element(values.begin(), values.begin() + mid, values.end());
-  return values[mid];
-}
 } // namespace
 
 void ClassifierParameters::Validate() const
@@ -120,44 +110,46 @@ std::vector<double> MeanNeighborDistances(const KdTree& tree,
 namespace
 {
 /**
- * The steps after the neighbour spacing: Delaunay, balls, labels and the
- * per-point results, for either triangulation type (cgal::WithTriangulation).
+ * The Delaunay balls of a triangulation's finite cells (numbered as
+ * cgal::NumberFiniteCells numbers them): centre, radius, whether the
+ * circumcentre could be computed, big, and touching a sparse point.
  */
 template<typename Triangulation>
-void ClassifyCells(const std::vector<Vec3>& points,
+struct CellBalls
+{
+  const Triangulation& Delaunay;
+  std::vector<typename Triangulation::Cell_handle> Cells;
+  std::vector<Vec3> Centers{};
+  std::vector<double> Radii{};
+  std::vector<std::uint8_t> Usable{}, Big{}, Sparse{};
+
+  std::size_t Count() const { return this->Cells.size(); }
+  /** The walk and the confidences pass through big cells and cells of sparse points. */
+  bool Traversable(std::size_t c) const { return this->Big[c] || this->Sparse[c]; }
+};
+
+/** Centres, radii and the big and sparse tests of every ball. */
+template<typename Triangulation>
+void MeasureBalls(const std::vector<Vec3>& points,
+  const std::vector<double>& lambda,
+  double sparseSpacing,
+  const std::vector<std::array<std::uint32_t, 4>>& cellVertices,
   const ClassifierParameters& parameters,
   const ProgressCallback& progress,
-  const std::function<double()>& lap,
-  std::future<std::vector<double>>& spacingAhead,
-  Triangulation& triangulation,
-  Classification& result)
+  CellBalls<Triangulation>& balls)
 {
-  const std::size_t n = points.size();
-  cgal::Triangulate(points, triangulation, parameters.Threads, SubRange(progress, 0.15, 0.55));
-  Report(progress, 0.55);
-  result.DelaunaySeconds = lap();
-  if (spacingAhead.valid())
-  {
-    result.MeanNeighborDistance = spacingAhead.get();
-    result.SpacingSeconds = lap(); // the wait for it
-  }
-  if (triangulation.dimension() < 3)
-  {
-    result.Warnings.push_back(
-      "the Delaunay triangulation is not 3-dimensional: no balls were classified");
-    return;
-  }
-  std::vector<std::array<std::uint32_t, 4>> cellVertices;
-  const std::vector<typename Triangulation::Cell_handle> cells =
-    cgal::NumberFiniteCells(triangulation, parameters.Threads, &cellVertices);
-  const std::size_t cellCount = cells.size();
-  Report(progress, 0.6);
+  const std::size_t cellCount = balls.Count();
+  balls.Centers.assign(cellCount, Vec3{ 0.0, 0.0, 0.0 });
+  balls.Radii.assign(cellCount, 0.0);
+  balls.Usable.assign(cellCount, 0);
+  balls.Big.assign(cellCount, 0);
+  balls.Sparse.assign(cellCount, 0);
+  auto& centers = balls.Centers;
+  auto& radii = balls.Radii;
+  auto& usable = balls.Usable;
+  auto& big = balls.Big;
+  auto& sparse = balls.Sparse;
 
-  const std::vector<double>& lambda = result.MeanNeighborDistance;
-  const double sparseSpacing = parameters.OutlierSpacingFactor * Median(lambda);
-  std::vector<Vec3> centers(cellCount);
-  std::vector<double> radii(cellCount, 0.0);
-  std::vector<std::uint8_t> usable(cellCount, 0), big(cellCount, 0), sparse(cellCount, 0);
   ParallelFor(
     cellCount,
     parameters.Threads,
@@ -189,11 +181,28 @@ void ClassifyCells(const std::vector<Vec3>& points,
       }
     },
     SubRange(progress, 0.6, 0.75));
-  std::vector<std::array<std::uint32_t, 4>>().swap(cellVertices); // 16 bytes a cell
+}
 
+/**
+ * The walk from the unbounded side (the paper): balls that meet the outside
+ * deeply, then balls that meet an outer one deeply, become outer. Returns the
+ * number of balls it starts from.
+ */
+template<typename Triangulation>
+std::size_t LabelByWalk(const CellBalls<Triangulation>& balls,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress,
+  std::vector<std::uint8_t>& outer)
+{
+  const Triangulation& triangulation = balls.Delaunay;
+  const auto& cells = balls.Cells;
+  const auto& centers = balls.Centers;
+  const auto& radii = balls.Radii;
+  const auto& big = balls.Big;
+  const std::size_t cellCount = balls.Count();
+  auto traversable = [&](std::size_t c) { return balls.Traversable(c); };
   const double cosFF = std::cos(parameters.ThetaFF * DegreesToRadians);
   const double sinIF = std::sin(parameters.ThetaIF * DegreesToRadians);
-  auto traversable = [&](std::size_t c) { return big[c] || sparse[c]; };
   auto deepFiniteFinite = [&](std::size_t a, std::size_t b)
   {
     const double ra = radii[a], rb = radii[b];
@@ -221,237 +230,256 @@ void ClassifyCells(const std::vector<Vec3>& points,
     return facetRadius < sinIF * radii[c];
   };
 
-  // Confidences in [0,1] that a ball is inside / outside, propagated greedily
-  // from the most certain ball: a deep intersection (cos > 0) says "same side"
-  // with confidence cos, a shallow one says "other side" with -cos; the two
-  // polar balls of a point (its largest ball and the largest one pointing the
-  // other way) lie on opposite sides.
-  std::size_t seeds = 0;
-  auto labelByConfidence = [&](std::vector<std::uint8_t>& outer, bool countSeeds)
+  std::deque<std::size_t> queue;
+  for (std::size_t c = 0; c < cellCount; ++c)
   {
-    auto cosine = [&](std::size_t a, std::size_t b)
+    if (!traversable(c))
     {
-      const double ra = radii[a], rb = radii[b];
-      const double value =
-        (ra * ra + rb * rb - SquaredDistance(centers[a], centers[b])) / (2.0 * ra * rb);
-      return std::max(-1.0, std::min(1.0, value));
-    };
-    std::vector<double> inside(cellCount, 0.0), outside(cellCount, 0.0);
-    std::vector<std::uint8_t> labelled(cellCount, 0);
-    using Entry =
-      std::pair<double, std::pair<std::int64_t, std::uint8_t>>; // (confidence, (-cell, outer))
-    std::priority_queue<Entry> heap;
-    auto offer = [&](std::size_t c, bool toOuter, double confidence)
-    {
-      double& current = toOuter ? outside[c] : inside[c];
-      if (!labelled[c] && confidence > current)
-      {
-        current = confidence;
-        heap.push({ confidence, { -static_cast<std::int64_t>(c), toOuter ? 1 : 0 } });
-      }
-    };
-    // Hull facets: a ball bulging out of the hull (centre beyond the facet) is
-    // outer with confidence cos = h / R; one whose centre stays inside is inner.
-    for (std::size_t c = 0; c < cellCount; ++c)
-    {
-      if (!traversable(c))
-      {
-        continue;
-      }
-      for (int i = 0; i < 4; ++i)
-      {
-        if (!triangulation.is_infinite(cells[c]->neighbor(i)))
-        {
-          continue;
-        }
-        seeds += countSeeds ? 1 : 0;
-        const Vec3 normal = cgal::FacetNormalAwayFrom(cells[c], i);
-        const auto f = cgal::SortedFacet(cells[c], i);
-        const Vec3 facetCenter =
-          cgal::ToVec(CGAL::circumcenter(f[0]->point(), f[1]->point(), f[2]->point()));
-        const double h = Dot(centers[c] - facetCenter, normal) / radii[c];
-        if (!big[c] || h > 0.0)
-        {
-          offer(c, true, big[c] ? std::min(1.0, h) : 1.0);
-        }
-        else
-        {
-          offer(c, false, std::min(1.0, -h));
-        }
-      }
+      continue;
     }
-    // Polar pairs per point, among the traversable cells around it.
-    std::vector<std::int64_t> firstPole(n, -1), secondPole(n, -1);
-    for (std::size_t c = 0; c < cellCount; ++c)
+    for (int i = 0; i < 4; ++i)
     {
-      if (!traversable(c))
-      {
-        continue;
-      }
-      for (int k = 0; k < 4; ++k)
-      {
-        const std::uint32_t v = cells[c]->vertex(k)->info();
-        if (firstPole[v] < 0 || radii[c] > radii[firstPole[v]])
-        {
-          firstPole[v] = static_cast<std::int64_t>(c);
-        }
-      }
-    }
-    for (std::size_t c = 0; c < cellCount; ++c)
-    {
-      if (!traversable(c))
-      {
-        continue;
-      }
-      for (int k = 0; k < 4; ++k)
-      {
-        const std::uint32_t v = cells[c]->vertex(k)->info();
-        const std::int64_t p = firstPole[v];
-        if (p < 0 || static_cast<std::size_t>(p) == c ||
-          Dot(centers[c] - points[v], centers[p] - points[v]) >= 0.0)
-        {
-          continue;
-        }
-        if (secondPole[v] < 0 || radii[c] > radii[secondPole[v]])
-        {
-          secondPole[v] = static_cast<std::int64_t>(c);
-        }
-      }
-    }
-    // (cell, point) for each point's polar pair, by cell and then point: far
-    // fewer entries than cells, so sorted pairs cost less than a table per cell.
-    // Only sample-like points have two sides: an outlier in open space has
-    // outer balls all around it, and its "pair" would call half of them inner
-    // and turn the whole labelling inside out (6 of 15 grid cases with 2 %
-    // uniform outliers oriented their normals inward).
-    std::vector<std::pair<std::size_t, std::uint32_t>> poleOf;
-    for (std::uint32_t v = 0; v < n; ++v)
-    {
-      if (secondPole[v] >= 0 && lambda[v] <= sparseSpacing)
-      {
-        poleOf.emplace_back(static_cast<std::size_t>(firstPole[v]), v);
-        poleOf.emplace_back(static_cast<std::size_t>(secondPole[v]), v);
-      }
-    }
-    ParallelSort(poleOf.begin(), poleOf.end(), std::less<>(), parameters.Threads);
-    std::size_t visited = 0;
-    while (!heap.empty())
-    {
-      const Entry top = heap.top();
-      heap.pop();
-      const std::size_t c = static_cast<std::size_t>(-top.second.first);
-      const bool isOuter = top.second.second != 0;
-      if (labelled[c] || top.first < (isOuter ? outside[c] : inside[c]))
-      {
-        continue;
-      }
-      if ((isOuter ? outside[c] : inside[c]) < (isOuter ? inside[c] : outside[c]))
-      {
-        continue; // the other side is more certain; its entry comes first
-      }
-      labelled[c] = 1;
-      outer[c] = isOuter ? 1 : 0;
-      const double confidence = top.first;
-      if ((++visited & 0xffff) == 0)
-      {
-        Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
-      }
-      for (int i = 0; i < 4; ++i)
-      {
-        const std::int64_t t = cells[c]->neighbor(i)->info();
-        if (t < 0 || labelled[t] || !traversable(t))
-        {
-          continue;
-        }
-        const double w = cosine(c, static_cast<std::size_t>(t));
-        offer(static_cast<std::size_t>(t), w > 0.0 ? isOuter : !isOuter, confidence * std::abs(w));
-      }
-      auto pole = std::lower_bound(
-        poleOf.begin(), poleOf.end(), std::pair<std::size_t, std::uint32_t>(c, 0), std::less<>());
-      for (; pole != poleOf.end() && pole->first == c; ++pole)
-      {
-        const std::uint32_t v = pole->second;
-        const std::size_t partner = static_cast<std::size_t>(
-          firstPole[v] == static_cast<std::int64_t>(c) ? secondPole[v] : firstPole[v]);
-        const Vec3 a = centers[c] - points[v], b = centers[partner] - points[v];
-        const double w = -Dot(a, b) / (Norm(a) * Norm(b));
-        offer(partner, !isOuter, confidence * w);
-      }
-    }
-    // Balls no confidence reached stay outer: they never feed the surface sample.
-    for (std::size_t c = 0; c < cellCount; ++c)
-    {
-      if (traversable(c) && !labelled[c])
+      if (triangulation.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
       {
         outer[c] = 1;
+        queue.push_back(c);
+        break;
       }
     }
-  };
-
-  result.BallsSeconds = lap();
-  std::vector<std::uint8_t> outer(cellCount, 0);
-  if (parameters.Labeling == LabelingMethod::Walk)
+  }
+  const std::size_t seeds = queue.size();
+  std::size_t visited = 0;
+  while (!queue.empty())
   {
-    std::deque<std::size_t> queue;
-    for (std::size_t c = 0; c < cellCount; ++c)
+    const std::size_t c = queue.front();
+    queue.pop_front();
+    if ((++visited & 0xffff) == 0)
     {
-      if (!traversable(c))
+      Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const std::int64_t t = cells[c]->neighbor(i)->info();
+      if (t < 0 || outer[t] || !traversable(t))
       {
         continue;
       }
-      for (int i = 0; i < 4; ++i)
+      if (deepFiniteFinite(c, static_cast<std::size_t>(t)))
       {
-        if (triangulation.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
-        {
-          outer[c] = 1;
-          queue.push_back(c);
-          break;
-        }
-      }
-    }
-    result.SeedCount = queue.size();
-    std::size_t visited = 0;
-    while (!queue.empty())
-    {
-      const std::size_t c = queue.front();
-      queue.pop_front();
-      if ((++visited & 0xffff) == 0)
-      {
-        Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
-      }
-      for (int i = 0; i < 4; ++i)
-      {
-        const std::int64_t t = cells[c]->neighbor(i)->info();
-        if (t < 0 || outer[t] || !traversable(t))
-        {
-          continue;
-        }
-        if (deepFiniteFinite(c, static_cast<std::size_t>(t)))
-        {
-          outer[t] = 1;
-          queue.push_back(static_cast<std::size_t>(t));
-        }
+        outer[t] = 1;
+        queue.push_back(static_cast<std::size_t>(t));
       }
     }
   }
-  else
-  {
-    labelByConfidence(outer, true);
-    result.SeedCount = seeds;
-  }
-  // Sides for orienting normals: the confidence labels, which also recognise
-  // the outer balls the walk cannot reach.
-  std::vector<std::uint8_t> sideOuter;
-  if (parameters.Labeling == LabelingMethod::Walk)
-  {
-    sideOuter.assign(cellCount, 0);
-    labelByConfidence(sideOuter, false);
-  }
-  const std::vector<std::uint8_t>& orientationOuter =
-    parameters.Labeling == LabelingMethod::Walk ? sideOuter : outer;
-  Report(progress, 0.9);
-  result.LabelSeconds = lap();
+  return seeds;
+}
 
+/**
+ * Confidences in [0,1] that a ball is inside / outside, propagated greedily
+ * from the most certain ball: a deep intersection (cos > 0) says "same side"
+ * with confidence cos, a shallow one says "other side" with -cos; the two
+ * polar balls of a point (its largest ball and the largest one pointing the
+ * other way) lie on opposite sides.
+ * Balls no confidence reaches stay outer. Returns the number of hull facets
+ * it starts from.
+ */
+template<typename Triangulation>
+std::size_t LabelByConfidence(const CellBalls<Triangulation>& balls,
+  const std::vector<Vec3>& points,
+  const std::vector<double>& lambda,
+  double sparseSpacing,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress,
+  std::vector<std::uint8_t>& outer)
+{
+  const Triangulation& triangulation = balls.Delaunay;
+  const auto& cells = balls.Cells;
+  const auto& centers = balls.Centers;
+  const auto& radii = balls.Radii;
+  const auto& big = balls.Big;
+  const std::size_t cellCount = balls.Count();
+  const std::size_t n = points.size();
+  auto traversable = [&](std::size_t c) { return balls.Traversable(c); };
+  std::size_t seeds = 0;
+  auto cosine = [&](std::size_t a, std::size_t b)
+  {
+    const double ra = radii[a], rb = radii[b];
+    const double value =
+      (ra * ra + rb * rb - SquaredDistance(centers[a], centers[b])) / (2.0 * ra * rb);
+    return std::max(-1.0, std::min(1.0, value));
+  };
+  std::vector<double> inside(cellCount, 0.0), outside(cellCount, 0.0);
+  std::vector<std::uint8_t> labelled(cellCount, 0);
+  using Entry =
+    std::pair<double, std::pair<std::int64_t, std::uint8_t>>; // (confidence, (-cell, outer))
+  std::priority_queue<Entry> heap;
+  auto offer = [&](std::size_t c, bool toOuter, double confidence)
+  {
+    double& current = toOuter ? outside[c] : inside[c];
+    if (!labelled[c] && confidence > current)
+    {
+      current = confidence;
+      heap.push({ confidence, { -static_cast<std::int64_t>(c), toOuter ? 1 : 0 } });
+    }
+  };
+  // Hull facets: a ball bulging out of the hull (centre beyond the facet) is
+  // outer with confidence cos = h / R; one whose centre stays inside is inner.
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    if (!traversable(c))
+    {
+      continue;
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      if (!triangulation.is_infinite(cells[c]->neighbor(i)))
+      {
+        continue;
+      }
+      ++seeds;
+      const Vec3 normal = cgal::FacetNormalAwayFrom(cells[c], i);
+      const auto f = cgal::SortedFacet(cells[c], i);
+      const Vec3 facetCenter =
+        cgal::ToVec(CGAL::circumcenter(f[0]->point(), f[1]->point(), f[2]->point()));
+      const double h = Dot(centers[c] - facetCenter, normal) / radii[c];
+      if (!big[c] || h > 0.0)
+      {
+        offer(c, true, big[c] ? std::min(1.0, h) : 1.0);
+      }
+      else
+      {
+        offer(c, false, std::min(1.0, -h));
+      }
+    }
+  }
+  // Polar pairs per point, among the traversable cells around it.
+  std::vector<std::int64_t> firstPole(n, -1), secondPole(n, -1);
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    if (!traversable(c))
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t v = cells[c]->vertex(k)->info();
+      if (firstPole[v] < 0 || radii[c] > radii[firstPole[v]])
+      {
+        firstPole[v] = static_cast<std::int64_t>(c);
+      }
+    }
+  }
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    if (!traversable(c))
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::uint32_t v = cells[c]->vertex(k)->info();
+      const std::int64_t p = firstPole[v];
+      if (p < 0 || static_cast<std::size_t>(p) == c ||
+        Dot(centers[c] - points[v], centers[p] - points[v]) >= 0.0)
+      {
+        continue;
+      }
+      if (secondPole[v] < 0 || radii[c] > radii[secondPole[v]])
+      {
+        secondPole[v] = static_cast<std::int64_t>(c);
+      }
+    }
+  }
+  // (cell, point) for each point's polar pair, by cell and then point: far
+  // fewer entries than cells, so sorted pairs cost less than a table per cell.
+  // Only sample-like points have two sides: an outlier in open space has
+  // outer balls all around it, and its "pair" would call half of them inner
+  // and turn the whole labelling inside out (6 of 15 grid cases with 2 %
+  // uniform outliers oriented their normals inward).
+  std::vector<std::pair<std::size_t, std::uint32_t>> poleOf;
+  for (std::uint32_t v = 0; v < n; ++v)
+  {
+    if (secondPole[v] >= 0 && lambda[v] <= sparseSpacing)
+    {
+      poleOf.emplace_back(static_cast<std::size_t>(firstPole[v]), v);
+      poleOf.emplace_back(static_cast<std::size_t>(secondPole[v]), v);
+    }
+  }
+  ParallelSort(poleOf.begin(), poleOf.end(), std::less<>(), parameters.Threads);
+  std::size_t visited = 0;
+  while (!heap.empty())
+  {
+    const Entry top = heap.top();
+    heap.pop();
+    const std::size_t c = static_cast<std::size_t>(-top.second.first);
+    const bool isOuter = top.second.second != 0;
+    if (labelled[c] || top.first < (isOuter ? outside[c] : inside[c]))
+    {
+      continue;
+    }
+    if ((isOuter ? outside[c] : inside[c]) < (isOuter ? inside[c] : outside[c]))
+    {
+      continue; // the other side is more certain; its entry comes first
+    }
+    labelled[c] = 1;
+    outer[c] = isOuter ? 1 : 0;
+    const double confidence = top.first;
+    if ((++visited & 0xffff) == 0)
+    {
+      Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
+    }
+    for (int i = 0; i < 4; ++i)
+    {
+      const std::int64_t t = cells[c]->neighbor(i)->info();
+      if (t < 0 || labelled[t] || !traversable(t))
+      {
+        continue;
+      }
+      const double w = cosine(c, static_cast<std::size_t>(t));
+      offer(static_cast<std::size_t>(t), w > 0.0 ? isOuter : !isOuter, confidence * std::abs(w));
+    }
+    auto pole = std::lower_bound(
+      poleOf.begin(), poleOf.end(), std::pair<std::size_t, std::uint32_t>(c, 0), std::less<>());
+    for (; pole != poleOf.end() && pole->first == c; ++pole)
+    {
+      const std::uint32_t v = pole->second;
+      const std::size_t partner = static_cast<std::size_t>(
+        firstPole[v] == static_cast<std::int64_t>(c) ? secondPole[v] : firstPole[v]);
+      const Vec3 a = centers[c] - points[v], b = centers[partner] - points[v];
+      const double w = -Dot(a, b) / (Norm(a) * Norm(b));
+      offer(partner, !isOuter, confidence * w);
+    }
+  }
+  // Balls no confidence reached stay outer: they never feed the surface sample.
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    if (traversable(c) && !labelled[c])
+    {
+      outer[c] = 1;
+    }
+  }
+  return seeds;
+}
+
+/**
+ * The per-ball and per-point results: ball counts and labels, the balls kept,
+ * the points' labels and their inside directions (from `orientationOuter`,
+ * the sides the normals are oriented by).
+ */
+template<typename Triangulation>
+void CollectLabels(const CellBalls<Triangulation>& balls,
+  const std::vector<std::uint8_t>& outer,
+  const std::vector<std::uint8_t>& orientationOuter,
+  const std::vector<Vec3>& points,
+  const ClassifierParameters& parameters,
+  Classification& result)
+{
+  const std::size_t cellCount = balls.Count();
+  const auto& cells = balls.Cells;
+  const auto& centers = balls.Centers;
+  const auto& radii = balls.Radii;
+  const auto& usable = balls.Usable;
+  const auto& big = balls.Big;
   if (parameters.KeepBalls)
   {
     result.Balls.reserve(cellCount);
@@ -529,6 +557,68 @@ void ClassifyCells(const std::vector<Vec3>& points,
                               "labelled inner (typical of convex shapes)");
   }
   result.Valid = true;
+}
+
+/**
+ * The steps after the neighbour spacing: Delaunay, balls, labels and the
+ * per-point results, for either triangulation type (cgal::WithTriangulation).
+ */
+template<typename Triangulation>
+void ClassifyCells(const std::vector<Vec3>& points,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress,
+  const std::function<double()>& lap,
+  std::future<std::vector<double>>& spacingAhead,
+  Triangulation& triangulation,
+  Classification& result)
+{
+  cgal::Triangulate(points, triangulation, parameters.Threads, SubRange(progress, 0.15, 0.55));
+  Report(progress, 0.55);
+  result.DelaunaySeconds = lap();
+  if (spacingAhead.valid())
+  {
+    result.MeanNeighborDistance = spacingAhead.get();
+    result.SpacingSeconds = lap(); // the wait for it
+  }
+  if (triangulation.dimension() < 3)
+  {
+    result.Warnings.push_back(
+      "the Delaunay triangulation is not 3-dimensional: no balls were classified");
+    return;
+  }
+  std::vector<std::array<std::uint32_t, 4>> cellVertices;
+  CellBalls<Triangulation> balls{ triangulation,
+    cgal::NumberFiniteCells(triangulation, parameters.Threads, &cellVertices) };
+  const std::size_t cellCount = balls.Count();
+  Report(progress, 0.6);
+
+  const std::vector<double>& lambda = result.MeanNeighborDistance;
+  std::vector<double> spacings = lambda;
+  const double sparseSpacing = parameters.OutlierSpacingFactor * Median(spacings);
+  MeasureBalls(points, lambda, sparseSpacing, cellVertices, parameters, progress, balls);
+  std::vector<std::array<std::uint32_t, 4>>().swap(cellVertices); // 16 bytes a cell
+  result.BallsSeconds = lap();
+
+  std::vector<std::uint8_t> outer(cellCount, 0);
+  // Sides for orienting normals: the confidence labels, which also recognise
+  // the outer balls the walk cannot reach.
+  std::vector<std::uint8_t> sideOuter;
+  if (parameters.Labeling == LabelingMethod::Walk)
+  {
+    result.SeedCount = LabelByWalk(balls, parameters, progress, outer);
+    sideOuter.assign(cellCount, 0);
+    LabelByConfidence(balls, points, lambda, sparseSpacing, parameters, progress, sideOuter);
+  }
+  else
+  {
+    result.SeedCount =
+      LabelByConfidence(balls, points, lambda, sparseSpacing, parameters, progress, outer);
+  }
+  const std::vector<std::uint8_t>& orientationOuter =
+    parameters.Labeling == LabelingMethod::Walk ? sideOuter : outer;
+  Report(progress, 0.9);
+  result.LabelSeconds = lap();
+  CollectLabels(balls, outer, orientationOuter, points, parameters, result);
   Report(progress, 1.0);
 }
 } // namespace
