@@ -587,6 +587,342 @@ bool FindCoconeCandidates(const std::vector<Vec3>& samplePoints,
   Report(progress, 0.9);
   return true;
 }
+/**
+ * The surface sample without its sparse points (SparseSampleFactor) and the
+ * sparse layers over a denser sheet (SparseLayerFactor): `samplePoints` and
+ * `denseSample` (indices into `points`) hold the points that stay, and
+ * `surface` counts those that go.
+ */
+void ThinOutSample(const std::vector<Vec3>& points,
+  const std::vector<std::uint32_t>& sample,
+  const CoconeParameters& parameters,
+  const ProgressCallback& progress,
+  const std::vector<double>& cloudSpacing,
+  std::vector<Vec3>& samplePoints,
+  std::vector<std::uint32_t>& denseSample,
+  TriangleSurface& surface)
+{
+  const bool layerTest = parameters.SparseLayerFactor > 0.0;
+  const KdTree tree(samplePoints, parameters.Threads);
+  const std::vector<double> spacing =
+    MeanNeighborDistances(tree, samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.03));
+  // Infinite: no point is sparse when only the layer test runs.
+  std::vector<double> limit(spacing.size(), std::numeric_limits<double>::infinity());
+  if (parameters.SparseSampleFactor > 0.0 && parameters.SparseSampleNeighbors <= 0)
+  {
+    std::vector<double> sorted = spacing;
+    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+    std::fill(
+      limit.begin(), limit.end(), parameters.SparseSampleFactor * sorted[sorted.size() / 2]);
+  }
+  else if (parameters.SparseSampleFactor > 0.0)
+  {
+    const std::size_t k = std::min<std::size_t>(
+      static_cast<std::size_t>(parameters.SparseSampleNeighbors), samplePoints.size() - 1);
+    ParallelFor(
+      samplePoints.size(),
+      parameters.Threads,
+      [&](std::size_t begin, std::size_t end)
+      {
+        std::vector<std::pair<double, KdTree::Index>> neighbors;
+        std::vector<double> around;
+        double reach = 0.0;
+        for (std::size_t i = begin; i < end; ++i)
+        {
+          tree.KNearestNear(samplePoints[i], k, neighbors, static_cast<std::int64_t>(i), reach);
+          around.clear();
+          for (const auto& n : neighbors)
+          {
+            around.push_back(spacing[n.second]);
+          }
+          const std::size_t at = around.size() / 10;
+          std::nth_element(around.begin(), around.begin() + at, around.end());
+          limit[i] = parameters.SparseSampleFactor * around[at];
+        }
+      },
+      SubRange(progress, 0.03, 0.05));
+  }
+  std::vector<std::uint8_t> layer;
+  if (layerTest)
+  {
+    // The estimate the MLS stage makes too (a sample of 4096 fits).
+    const double noise = parameters.NoiseWidth > 0.0
+      ? parameters.NoiseWidth
+      : EstimateNoise(points, parameters.Threads).Noise;
+    if (noise > 0.0)
+    {
+      std::vector<double> measured;
+      const std::vector<double>& allSpacing =
+        CloudSpacing(points, cloudSpacing, parameters.Threads, measured);
+      std::vector<double> sampleSpacing(sample.size());
+      for (std::size_t i = 0; i < sample.size(); ++i)
+      {
+        sampleSpacing[i] = allSpacing[sample[i]];
+      }
+      layer = FindSparseLayer(samplePoints,
+        tree,
+        sampleSpacing,
+        parameters.SparseLayerFactor,
+        parameters.SparseLayerReachNoiseWidths * noise,
+        SparseLayerNearNoiseWidths * noise,
+        parameters.Threads,
+        SubRange(progress, 0.05, 0.08));
+      const auto layered = static_cast<std::size_t>(std::count(layer.begin(), layer.end(), 1));
+      if (static_cast<double>(layered) >
+        MaximumSparseLayerShare * static_cast<double>(layer.size()))
+      {
+        surface.Warnings.push_back("the sparse-layer test found " +
+          std::to_string(
+            std::lround(100.0 * static_cast<double>(layered) / static_cast<double>(layer.size()))) +
+          " % of the surface sample sparser than the points around it: the cloud has no denser "
+          "sheet to compare with (noise as thick as the shape?), so the test was skipped");
+        layer.clear();
+      }
+    }
+  }
+  std::vector<Vec3> densePoints;
+  for (std::size_t i = 0; i < sample.size(); ++i)
+  {
+    if (spacing[i] > limit[i])
+    {
+      ++surface.SparseCount;
+    }
+    else if (!layer.empty() && layer[i])
+    {
+      ++surface.SparseLayerCount;
+    }
+    else
+    {
+      denseSample.push_back(sample[i]);
+      densePoints.push_back(samplePoints[i]);
+    }
+  }
+  samplePoints.swap(densePoints);
+}
+
+/** Drops the candidates whose longest edge exceeds MaximumEdgeFactor times the median one. */
+void DropLongTriangles(std::vector<std::array<std::uint32_t, 3>>& candidates,
+  const std::vector<Vec3>& samplePoints,
+  const CoconeParameters& parameters)
+{
+  std::vector<double> longest(candidates.size());
+  for (std::size_t t = 0; t < candidates.size(); ++t)
+  {
+    const auto& tri = candidates[t];
+    longest[t] = std::max({ Distance(samplePoints[tri[0]], samplePoints[tri[1]]),
+      Distance(samplePoints[tri[1]], samplePoints[tri[2]]),
+      Distance(samplePoints[tri[2]], samplePoints[tri[0]]) });
+  }
+  std::vector<double> sorted = longest;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double limit = parameters.MaximumEdgeFactor * sorted[sorted.size() / 2];
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  for (std::size_t t = 0; t < candidates.size(); ++t)
+  {
+    if (longest[t] <= limit)
+    {
+      kept.push_back(candidates[t]);
+    }
+  }
+  candidates.swap(kept);
+}
+
+/** Drops the candidates with an edge longer than EdgeSpacingFactor times its ends' spacing. */
+void DropLongEdges(std::vector<std::array<std::uint32_t, 3>>& candidates,
+  const std::vector<Vec3>& samplePoints,
+  const CoconeParameters& parameters,
+  const ProgressCallback& progress)
+{
+  const std::vector<double> spacing =
+    MeanNeighborDistances(samplePoints, 5, parameters.Threads, SubRange(progress, 0.9, 0.95));
+  auto tooLong = [&](std::uint32_t a, std::uint32_t b)
+  {
+    return Distance(samplePoints[a], samplePoints[b]) >
+      parameters.EdgeSpacingFactor * std::min(spacing[a], spacing[b]);
+  };
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  for (const auto& t : candidates)
+  {
+    if (!tooLong(t[0], t[1]) && !tooLong(t[1], t[2]) && !tooLong(t[2], t[0]))
+    {
+      kept.push_back(t);
+    }
+  }
+  candidates.swap(kept);
+}
+
+/**
+ * Keeps a manifold subset of the candidates: greedily, each edge taking at
+ * most two triangles, then closes the small holes (MaximumHoleEdges).
+ */
+void ExtractManifold(std::vector<std::array<std::uint32_t, 3>>& candidates,
+  const std::vector<Vec3>& samplePoints,
+  const std::vector<Vec3>& pole,
+  const CoconeParameters& parameters)
+{
+  // Greedy selection: best-aligned triangles first (the worst vertex decides),
+  // each edge taking at most two triangles.
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(candidates.size());
+  for (std::size_t t = 0; t < candidates.size(); ++t)
+  {
+    const auto& tri = candidates[t];
+    const Vec3 normal = Normalized(Cross(
+      samplePoints[tri[1]] - samplePoints[tri[0]], samplePoints[tri[2]] - samplePoints[tri[0]]));
+    double worst = 1.0;
+    for (std::uint32_t v : tri)
+    {
+      worst = std::min(worst, std::abs(Dot(normal, pole[v])));
+    }
+    // Alignment in coarse steps, then the shorter perimeter: among equally
+    // plausible triangles the smaller ones tile the surface without folds.
+    const double perimeter = Distance(samplePoints[tri[0]], samplePoints[tri[1]]) +
+      Distance(samplePoints[tri[1]], samplePoints[tri[2]]) +
+      Distance(samplePoints[tri[2]], samplePoints[tri[0]]);
+    order.emplace_back(-std::floor(worst * 10.0) * 1e6 + perimeter, t);
+  }
+  std::sort(order.begin(), order.end());
+  std::unordered_map<std::uint64_t, std::uint8_t> edgeUse;
+  edgeUse.reserve(3 * candidates.size());
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  for (const auto& entry : order)
+  {
+    const auto& tri = candidates[entry.second];
+    const std::uint64_t e[3] = {
+      EdgeKey(tri[0], tri[1]), EdgeKey(tri[1], tri[2]), EdgeKey(tri[2], tri[0])
+    };
+    if (edgeUse[e[0]] < 2 && edgeUse[e[1]] < 2 && edgeUse[e[2]] < 2)
+    {
+      for (std::uint64_t k : e)
+      {
+        ++edgeUse[k];
+      }
+      kept.push_back(tri);
+    }
+  }
+  if (parameters.MaximumHoleEdges >= 3)
+  {
+    // In canonical order: the candidates come in the Delaunay's cell order,
+    // which depends on the insertion order, and the closing depends on the
+    // triangles' order.
+    for (auto& tri : kept)
+    {
+      std::sort(tri.begin(), tri.end());
+    }
+    std::sort(kept.begin(), kept.end());
+    // Closing a hole can leave its neighbour's loop simple: a few rounds.
+    for (int round = 0; round < 4; ++round)
+    {
+      if (!CloseSmallHoles(
+            kept, edgeUse, samplePoints, static_cast<std::size_t>(parameters.MaximumHoleEdges)))
+      {
+        break;
+      }
+    }
+  }
+  candidates.swap(kept);
+}
+
+/**
+ * Drops the pieces smaller than MinimumComponentFraction of the largest whose
+ * median edge is SparseComponentEdgeFactor times the largest piece's.
+ */
+void DropSparsePieces(std::vector<std::array<std::uint32_t, 3>>& candidates,
+  const std::vector<Vec3>& samplePoints,
+  const CoconeParameters& parameters)
+{
+  // Union-find over the vertices of the remaining triangles.
+  std::vector<std::uint32_t> parent(samplePoints.size());
+  for (std::uint32_t i = 0; i < parent.size(); ++i)
+  {
+    parent[i] = i;
+  }
+  auto find = [&](std::uint32_t x)
+  {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  for (const auto& t : candidates)
+  {
+    for (int k = 1; k < 3; ++k)
+    {
+      const std::uint32_t a = find(t[0]), b = find(t[k]);
+      if (a != b)
+      {
+        parent[std::max(a, b)] = std::min(a, b);
+      }
+    }
+  }
+  std::vector<std::uint8_t> used(samplePoints.size(), 0);
+  for (const auto& t : candidates)
+  {
+    used[t[0]] = used[t[1]] = used[t[2]] = 1;
+  }
+  std::vector<std::size_t> size(samplePoints.size(), 0);
+  std::size_t largest = 0;
+  for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
+  {
+    if (used[v])
+    {
+      largest = std::max(largest, ++size[find(v)]);
+    }
+  }
+  const double minimum = parameters.MinimumComponentFraction * static_cast<double>(largest);
+  // A small piece is dropped only when its edges are long against the largest
+  // piece's: outliers that reached the sample are far apart, while a tree
+  // beside a building or a small object in a room is sampled like the rest.
+  std::vector<std::uint8_t> drop(samplePoints.size(), 0);
+  std::vector<std::vector<double>> edges(samplePoints.size());
+  std::uint32_t largestRoot = 0;
+  for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
+  {
+    if (used[v] && find(v) == v && size[v] == largest)
+    {
+      largestRoot = v;
+      break;
+    }
+  }
+  for (const auto& t : candidates)
+  {
+    const std::uint32_t root = find(t[0]);
+    if (root == largestRoot || static_cast<double>(size[root]) < minimum)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        edges[root].push_back(Distance(samplePoints[t[k]], samplePoints[t[(k + 1) % 3]]));
+      }
+    }
+  }
+  auto medianOf = [](std::vector<double>& values)
+  {
+    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+    return values[values.size() / 2];
+  };
+  const double reference = medianOf(edges[largestRoot]);
+  for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
+  {
+    if (v != largestRoot && !edges[v].empty())
+    {
+      drop[v] = parameters.SparseComponentEdgeFactor <= 0.0 ||
+          medianOf(edges[v]) > parameters.SparseComponentEdgeFactor * reference
+        ? 1
+        : 0;
+    }
+  }
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  for (const auto& t : candidates)
+  {
+    if (!drop[find(t[0])])
+    {
+      kept.push_back(t);
+    }
+  }
+  candidates.swap(kept);
+}
 } // namespace
 
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
@@ -605,104 +941,11 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   }
   std::vector<std::uint32_t> denseSample;
   const std::vector<std::uint32_t>* used = &sample;
-  const bool layerTest = parameters.SparseLayerFactor > 0.0;
-  if ((parameters.SparseSampleFactor > 0.0 || layerTest) && samplePoints.size() > 5)
+  if ((parameters.SparseSampleFactor > 0.0 || parameters.SparseLayerFactor > 0.0) &&
+    samplePoints.size() > 5)
   {
-    const KdTree tree(samplePoints, parameters.Threads);
-    const std::vector<double> spacing = MeanNeighborDistances(
-      tree, samplePoints, 5, parameters.Threads, SubRange(progress, 0.0, 0.03));
-    // Infinite: no point is sparse when only the layer test runs.
-    std::vector<double> limit(spacing.size(), std::numeric_limits<double>::infinity());
-    if (parameters.SparseSampleFactor > 0.0 && parameters.SparseSampleNeighbors <= 0)
-    {
-      std::vector<double> sorted = spacing;
-      std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-      std::fill(
-        limit.begin(), limit.end(), parameters.SparseSampleFactor * sorted[sorted.size() / 2]);
-    }
-    else if (parameters.SparseSampleFactor > 0.0)
-    {
-      const std::size_t k = std::min<std::size_t>(
-        static_cast<std::size_t>(parameters.SparseSampleNeighbors), samplePoints.size() - 1);
-      ParallelFor(
-        samplePoints.size(),
-        parameters.Threads,
-        [&](std::size_t begin, std::size_t end)
-        {
-          std::vector<std::pair<double, KdTree::Index>> neighbors;
-          std::vector<double> around;
-          double reach = 0.0;
-          for (std::size_t i = begin; i < end; ++i)
-          {
-            tree.KNearestNear(samplePoints[i], k, neighbors, static_cast<std::int64_t>(i), reach);
-            around.clear();
-            for (const auto& n : neighbors)
-            {
-              around.push_back(spacing[n.second]);
-            }
-            const std::size_t at = around.size() / 10;
-            std::nth_element(around.begin(), around.begin() + at, around.end());
-            limit[i] = parameters.SparseSampleFactor * around[at];
-          }
-        },
-        SubRange(progress, 0.03, 0.05));
-    }
-    std::vector<std::uint8_t> layer;
-    if (layerTest)
-    {
-      // The estimate the MLS stage makes too (a sample of 4096 fits).
-      const double noise = parameters.NoiseWidth > 0.0
-        ? parameters.NoiseWidth
-        : EstimateNoise(points, parameters.Threads).Noise;
-      if (noise > 0.0)
-      {
-        std::vector<double> measured;
-        const std::vector<double>& allSpacing =
-          CloudSpacing(points, cloudSpacing, parameters.Threads, measured);
-        std::vector<double> sampleSpacing(sample.size());
-        for (std::size_t i = 0; i < sample.size(); ++i)
-        {
-          sampleSpacing[i] = allSpacing[sample[i]];
-        }
-        layer = FindSparseLayer(samplePoints,
-          tree,
-          sampleSpacing,
-          parameters.SparseLayerFactor,
-          parameters.SparseLayerReachNoiseWidths * noise,
-          SparseLayerNearNoiseWidths * noise,
-          parameters.Threads,
-          SubRange(progress, 0.05, 0.08));
-        const auto layered = static_cast<std::size_t>(std::count(layer.begin(), layer.end(), 1));
-        if (static_cast<double>(layered) >
-          MaximumSparseLayerShare * static_cast<double>(layer.size()))
-        {
-          surface.Warnings.push_back("the sparse-layer test found " +
-            std::to_string(std::lround(
-              100.0 * static_cast<double>(layered) / static_cast<double>(layer.size()))) +
-            " % of the surface sample sparser than the points around it: the cloud has no denser "
-            "sheet to compare with (noise as thick as the shape?), so the test was skipped");
-          layer.clear();
-        }
-      }
-    }
-    std::vector<Vec3> densePoints;
-    for (std::size_t i = 0; i < sample.size(); ++i)
-    {
-      if (spacing[i] > limit[i])
-      {
-        ++surface.SparseCount;
-      }
-      else if (!layer.empty() && layer[i])
-      {
-        ++surface.SparseLayerCount;
-      }
-      else
-      {
-        denseSample.push_back(sample[i]);
-        densePoints.push_back(samplePoints[i]);
-      }
-    }
-    samplePoints.swap(densePoints);
+    ThinOutSample(
+      points, sample, parameters, progress, cloudSpacing, samplePoints, denseSample, surface);
     used = &denseSample;
   }
   if (samplePoints.size() < 5 || AffineDimension(samplePoints) < 3)
@@ -730,209 +973,22 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");
     return surface;
   }
-
   if (parameters.MaximumEdgeFactor > 0.0 && !candidates.empty())
   {
-    std::vector<double> longest(candidates.size());
-    for (std::size_t t = 0; t < candidates.size(); ++t)
-    {
-      const auto& tri = candidates[t];
-      longest[t] = std::max({ Distance(samplePoints[tri[0]], samplePoints[tri[1]]),
-        Distance(samplePoints[tri[1]], samplePoints[tri[2]]),
-        Distance(samplePoints[tri[2]], samplePoints[tri[0]]) });
-    }
-    std::vector<double> sorted = longest;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    const double limit = parameters.MaximumEdgeFactor * sorted[sorted.size() / 2];
-    std::vector<std::array<std::uint32_t, 3>> kept;
-    for (std::size_t t = 0; t < candidates.size(); ++t)
-    {
-      if (longest[t] <= limit)
-      {
-        kept.push_back(candidates[t]);
-      }
-    }
-    candidates.swap(kept);
+    DropLongTriangles(candidates, samplePoints, parameters);
   }
-
   if (parameters.EdgeSpacingFactor > 0.0 && !candidates.empty())
   {
-    const std::vector<double> spacing =
-      MeanNeighborDistances(samplePoints, 5, parameters.Threads, SubRange(progress, 0.9, 0.95));
-    auto tooLong = [&](std::uint32_t a, std::uint32_t b)
-    {
-      return Distance(samplePoints[a], samplePoints[b]) >
-        parameters.EdgeSpacingFactor * std::min(spacing[a], spacing[b]);
-    };
-    std::vector<std::array<std::uint32_t, 3>> kept;
-    for (const auto& t : candidates)
-    {
-      if (!tooLong(t[0], t[1]) && !tooLong(t[1], t[2]) && !tooLong(t[2], t[0]))
-      {
-        kept.push_back(t);
-      }
-    }
-    candidates.swap(kept);
+    DropLongEdges(candidates, samplePoints, parameters, progress);
   }
   if (parameters.Manifold && !candidates.empty())
   {
-    // Greedy selection: best-aligned triangles first (the worst vertex decides),
-    // each edge taking at most two triangles.
-    std::vector<std::pair<double, std::size_t>> order;
-    order.reserve(candidates.size());
-    for (std::size_t t = 0; t < candidates.size(); ++t)
-    {
-      const auto& tri = candidates[t];
-      const Vec3 normal = Normalized(Cross(
-        samplePoints[tri[1]] - samplePoints[tri[0]], samplePoints[tri[2]] - samplePoints[tri[0]]));
-      double worst = 1.0;
-      for (std::uint32_t v : tri)
-      {
-        worst = std::min(worst, std::abs(Dot(normal, pole[v])));
-      }
-      // Alignment in coarse steps, then the shorter perimeter: among equally
-      // plausible triangles the smaller ones tile the surface without folds.
-      const double perimeter = Distance(samplePoints[tri[0]], samplePoints[tri[1]]) +
-        Distance(samplePoints[tri[1]], samplePoints[tri[2]]) +
-        Distance(samplePoints[tri[2]], samplePoints[tri[0]]);
-      order.emplace_back(-std::floor(worst * 10.0) * 1e6 + perimeter, t);
-    }
-    std::sort(order.begin(), order.end());
-    std::unordered_map<std::uint64_t, std::uint8_t> edgeUse;
-    edgeUse.reserve(3 * candidates.size());
-    std::vector<std::array<std::uint32_t, 3>> kept;
-    for (const auto& entry : order)
-    {
-      const auto& tri = candidates[entry.second];
-      const std::uint64_t e[3] = {
-        EdgeKey(tri[0], tri[1]), EdgeKey(tri[1], tri[2]), EdgeKey(tri[2], tri[0])
-      };
-      if (edgeUse[e[0]] < 2 && edgeUse[e[1]] < 2 && edgeUse[e[2]] < 2)
-      {
-        for (std::uint64_t k : e)
-        {
-          ++edgeUse[k];
-        }
-        kept.push_back(tri);
-      }
-    }
-    if (parameters.MaximumHoleEdges >= 3)
-    {
-      // In canonical order: the candidates come in the Delaunay's cell order,
-      // which depends on the insertion order, and the closing depends on the
-      // triangles' order.
-      for (auto& tri : kept)
-      {
-        std::sort(tri.begin(), tri.end());
-      }
-      std::sort(kept.begin(), kept.end());
-      // Closing a hole can leave its neighbour's loop simple: a few rounds.
-      for (int round = 0; round < 4; ++round)
-      {
-        if (!CloseSmallHoles(
-              kept, edgeUse, samplePoints, static_cast<std::size_t>(parameters.MaximumHoleEdges)))
-        {
-          break;
-        }
-      }
-    }
-    candidates.swap(kept);
+    ExtractManifold(candidates, samplePoints, pole, parameters);
   }
   if (parameters.MinimumComponentFraction > 0.0 && !candidates.empty())
   {
-    // Union-find over the vertices of the remaining triangles.
-    std::vector<std::uint32_t> parent(samplePoints.size());
-    for (std::uint32_t i = 0; i < parent.size(); ++i)
-    {
-      parent[i] = i;
-    }
-    auto find = [&](std::uint32_t x)
-    {
-      while (parent[x] != x)
-      {
-        parent[x] = parent[parent[x]];
-        x = parent[x];
-      }
-      return x;
-    };
-    for (const auto& t : candidates)
-    {
-      for (int k = 1; k < 3; ++k)
-      {
-        const std::uint32_t a = find(t[0]), b = find(t[k]);
-        if (a != b)
-        {
-          parent[std::max(a, b)] = std::min(a, b);
-        }
-      }
-    }
-    std::vector<std::uint8_t> used(samplePoints.size(), 0);
-    for (const auto& t : candidates)
-    {
-      used[t[0]] = used[t[1]] = used[t[2]] = 1;
-    }
-    std::vector<std::size_t> size(samplePoints.size(), 0);
-    std::size_t largest = 0;
-    for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
-    {
-      if (used[v])
-      {
-        largest = std::max(largest, ++size[find(v)]);
-      }
-    }
-    const double minimum = parameters.MinimumComponentFraction * static_cast<double>(largest);
-    // A small piece is dropped only when its edges are long against the largest
-    // piece's: outliers that reached the sample are far apart, while a tree
-    // beside a building or a small object in a room is sampled like the rest.
-    std::vector<std::uint8_t> drop(samplePoints.size(), 0);
-    std::vector<std::vector<double>> edges(samplePoints.size());
-    std::uint32_t largestRoot = 0;
-    for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
-    {
-      if (used[v] && find(v) == v && size[v] == largest)
-      {
-        largestRoot = v;
-        break;
-      }
-    }
-    for (const auto& t : candidates)
-    {
-      const std::uint32_t root = find(t[0]);
-      if (root == largestRoot || static_cast<double>(size[root]) < minimum)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          edges[root].push_back(Distance(samplePoints[t[k]], samplePoints[t[(k + 1) % 3]]));
-        }
-      }
-    }
-    auto medianOf = [](std::vector<double>& values)
-    {
-      std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-      return values[values.size() / 2];
-    };
-    const double reference = medianOf(edges[largestRoot]);
-    for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
-    {
-      if (v != largestRoot && !edges[v].empty())
-      {
-        drop[v] = parameters.SparseComponentEdgeFactor <= 0.0 ||
-            medianOf(edges[v]) > parameters.SparseComponentEdgeFactor * reference
-          ? 1
-          : 0;
-      }
-    }
-    std::vector<std::array<std::uint32_t, 3>> kept;
-    for (const auto& t : candidates)
-    {
-      if (!drop[find(t[0])])
-      {
-        kept.push_back(t);
-      }
-    }
-    candidates.swap(kept);
+    DropSparsePieces(candidates, samplePoints, parameters);
   }
-
   surface.Triangles.reserve(candidates.size());
   for (auto tri : candidates)
   {
