@@ -109,6 +109,15 @@ std::vector<double> MeanNeighborDistances(const KdTree& tree,
 
 namespace
 {
+/** One more ball labelled of `count`; progress every 65,536 balls. */
+void CountLabelled(const ProgressCallback& progress, std::size_t& visited, std::size_t count)
+{
+  if ((++visited & 0xffff) == 0)
+  {
+    Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / count));
+  }
+}
+
 /**
  * The Delaunay balls of a triangulation's finite cells (numbered as
  * cgal::NumberFiniteCells numbers them): centre, radius, whether the
@@ -194,13 +203,11 @@ std::size_t LabelByWalk(const CellBalls<Triangulation>& balls,
   const ProgressCallback& progress,
   std::vector<std::uint8_t>& outer)
 {
-  const Triangulation& triangulation = balls.Delaunay;
   const auto& cells = balls.Cells;
   const auto& centers = balls.Centers;
   const auto& radii = balls.Radii;
   const auto& big = balls.Big;
   const std::size_t cellCount = balls.Count();
-  auto traversable = [&](std::size_t c) { return balls.Traversable(c); };
   const double cosFF = std::cos(parameters.ThetaFF * DegreesToRadians);
   const double sinIF = std::sin(parameters.ThetaIF * DegreesToRadians);
   auto deepFiniteFinite = [&](std::size_t a, std::size_t b)
@@ -233,13 +240,13 @@ std::size_t LabelByWalk(const CellBalls<Triangulation>& balls,
   std::deque<std::size_t> queue;
   for (std::size_t c = 0; c < cellCount; ++c)
   {
-    if (!traversable(c))
+    if (!balls.Traversable(c))
     {
       continue;
     }
     for (int i = 0; i < 4; ++i)
     {
-      if (triangulation.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
+      if (balls.Delaunay.is_infinite(cells[c]->neighbor(i)) && (deepWithInfinity(c, i) || !big[c]))
       {
         outer[c] = 1;
         queue.push_back(c);
@@ -253,14 +260,11 @@ std::size_t LabelByWalk(const CellBalls<Triangulation>& balls,
   {
     const std::size_t c = queue.front();
     queue.pop_front();
-    if ((++visited & 0xffff) == 0)
-    {
-      Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
-    }
+    CountLabelled(progress, visited, cellCount);
     for (int i = 0; i < 4; ++i)
     {
       const std::int64_t t = cells[c]->neighbor(i)->info();
-      if (t < 0 || outer[t] || !traversable(t))
+      if (t < 0 || outer[t] || !balls.Traversable(t))
       {
         continue;
       }
@@ -292,14 +296,12 @@ std::size_t LabelByConfidence(const CellBalls<Triangulation>& balls,
   const ProgressCallback& progress,
   std::vector<std::uint8_t>& outer)
 {
-  const Triangulation& triangulation = balls.Delaunay;
   const auto& cells = balls.Cells;
   const auto& centers = balls.Centers;
   const auto& radii = balls.Radii;
   const auto& big = balls.Big;
   const std::size_t cellCount = balls.Count();
   const std::size_t n = points.size();
-  auto traversable = [&](std::size_t c) { return balls.Traversable(c); };
   std::size_t seeds = 0;
   auto cosine = [&](std::size_t a, std::size_t b)
   {
@@ -326,13 +328,13 @@ std::size_t LabelByConfidence(const CellBalls<Triangulation>& balls,
   // outer with confidence cos = h / R; one whose centre stays inside is inner.
   for (std::size_t c = 0; c < cellCount; ++c)
   {
-    if (!traversable(c))
+    if (!balls.Traversable(c))
     {
       continue;
     }
     for (int i = 0; i < 4; ++i)
     {
-      if (!triangulation.is_infinite(cells[c]->neighbor(i)))
+      if (!balls.Delaunay.is_infinite(cells[c]->neighbor(i)))
       {
         continue;
       }
@@ -356,7 +358,7 @@ std::size_t LabelByConfidence(const CellBalls<Triangulation>& balls,
   std::vector<std::int64_t> firstPole(n, -1), secondPole(n, -1);
   for (std::size_t c = 0; c < cellCount; ++c)
   {
-    if (!traversable(c))
+    if (!balls.Traversable(c))
     {
       continue;
     }
@@ -371,7 +373,7 @@ std::size_t LabelByConfidence(const CellBalls<Triangulation>& balls,
   }
   for (std::size_t c = 0; c < cellCount; ++c)
   {
-    if (!traversable(c))
+    if (!balls.Traversable(c))
     {
       continue;
     }
@@ -424,14 +426,11 @@ std::size_t LabelByConfidence(const CellBalls<Triangulation>& balls,
     labelled[c] = 1;
     outer[c] = isOuter ? 1 : 0;
     const double confidence = top.first;
-    if ((++visited & 0xffff) == 0)
-    {
-      Report(progress, 0.75 + 0.15 * std::min(1.0, static_cast<double>(visited) / cellCount));
-    }
+    CountLabelled(progress, visited, cellCount);
     for (int i = 0; i < 4; ++i)
     {
       const std::int64_t t = cells[c]->neighbor(i)->info();
-      if (t < 0 || labelled[t] || !traversable(t))
+      if (t < 0 || labelled[t] || !balls.Traversable(t))
       {
         continue;
       }
@@ -453,7 +452,7 @@ std::size_t LabelByConfidence(const CellBalls<Triangulation>& balls,
   // Balls no confidence reached stay outer: they never feed the surface sample.
   for (std::size_t c = 0; c < cellCount; ++c)
   {
-    if (traversable(c) && !labelled[c])
+    if (balls.Traversable(c) && !labelled[c])
     {
       outer[c] = 1;
     }
