@@ -54,32 +54,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
     return 0;
   }
 
-  dmls::MlsParameters parameters;
-  parameters.Spread = static_cast<dmls::SpreadMode>(this->SpreadMode != 0);
-  parameters.Center = static_cast<dmls::SpreadCenter>(this->SpreadCenter != 0);
-  parameters.Kernel = static_cast<dmls::KernelShape>(this->Kernel != 0);
-  parameters.Keep = static_cast<dmls::KeepRule>(this->KeepRule != 0);
-  parameters.PolynomialDegree = this->PolynomialDegree;
-  parameters.Passes = this->NumberOfPasses;
-  parameters.MinimumPointsQuadratic = this->MinimumPointsQuadratic;
-  parameters.MinimumPointsPlane = this->MinimumPointsPlane;
-  parameters.RadiusClamp = this->RadiusClamp;
-  parameters.ResidualThreshold = this->ResidualThreshold;
-  parameters.SameSideTolerance = this->SameSideTolerance;
-  parameters.SheetGapRatio = this->SheetGapRatio;
-  parameters.SheetGapNoiseWidths = this->SheetGapNoiseWidths;
-  parameters.MaximumSpreadSize = this->MaximumSpreadSize;
-  parameters.SpreadSizeNoiseFactor = this->SpreadSizeNoiseFactor;
-  parameters.KeepNoiseWidths = this->KeepNoiseWidths;
-  parameters.MaximumMoveNoiseWidths = this->MaximumMoveNoiseWidths;
-  parameters.OverSurfaceVotes = this->OverSurfaceVotes;
-  parameters.LayerProbeVotes = this->LayerProbeVotes;
-  parameters.MaximumResidualNoiseWidths = this->MaximumResidualNoiseWidths;
-  parameters.MinimumSpreadSize = this->MinimumSpreadSize;
-  parameters.RemoveFloatingPoints = this->RemoveFloatingPoints;
-  parameters.DropOutliers = this->DropOutliers;
-  parameters.SpreadScale = this->SpreadScale;
-  parameters.Threads = this->NumberOfThreads;
+  dmls::MlsParameters parameters = conversion::MlsParametersOf(*this);
 
   const std::vector<double> xyz = conversion::Coordinates(input);
   const dmls::PreparedCloud cloud =

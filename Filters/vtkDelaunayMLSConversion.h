@@ -88,6 +88,41 @@ void PassThrough(vtkPointSet* input,
   const dmls::PreparedCloud& cloud,
   vtkPolyData* output,
   vtkPolyData* outliers);
+/**
+ * The MLS parameters set on a filter with the MLS properties
+ * (vtkDelaunayKernelMLS, vtkDelaunayMLSSmoothing), which share their names.
+ */
+template<typename Filter>
+dmls::MlsParameters MlsParametersOf(Filter& filter)
+{
+  dmls::MlsParameters parameters;
+  parameters.Spread = static_cast<dmls::SpreadMode>(filter.GetSpreadMode() != 0);
+  parameters.Center = static_cast<dmls::SpreadCenter>(filter.GetSpreadCenter() != 0);
+  parameters.Kernel = static_cast<dmls::KernelShape>(filter.GetKernel() != 0);
+  parameters.Keep = static_cast<dmls::KeepRule>(filter.GetKeepRule() != 0);
+  parameters.PolynomialDegree = filter.GetPolynomialDegree();
+  parameters.Passes = filter.GetNumberOfPasses();
+  parameters.MinimumPointsQuadratic = filter.GetMinimumPointsQuadratic();
+  parameters.MinimumPointsPlane = filter.GetMinimumPointsPlane();
+  parameters.RadiusClamp = filter.GetRadiusClamp();
+  parameters.ResidualThreshold = filter.GetResidualThreshold();
+  parameters.SameSideTolerance = filter.GetSameSideTolerance();
+  parameters.SheetGapRatio = filter.GetSheetGapRatio();
+  parameters.SheetGapNoiseWidths = filter.GetSheetGapNoiseWidths();
+  parameters.MaximumSpreadSize = filter.GetMaximumSpreadSize();
+  parameters.SpreadSizeNoiseFactor = filter.GetSpreadSizeNoiseFactor();
+  parameters.KeepNoiseWidths = filter.GetKeepNoiseWidths();
+  parameters.MaximumMoveNoiseWidths = filter.GetMaximumMoveNoiseWidths();
+  parameters.OverSurfaceVotes = filter.GetOverSurfaceVotes();
+  parameters.LayerProbeVotes = filter.GetLayerProbeVotes();
+  parameters.MaximumResidualNoiseWidths = filter.GetMaximumResidualNoiseWidths();
+  parameters.MinimumSpreadSize = filter.GetMinimumSpreadSize();
+  parameters.RemoveFloatingPoints = filter.GetRemoveFloatingPoints();
+  parameters.DropOutliers = filter.GetDropOutliers();
+  parameters.SpreadScale = filter.GetSpreadScale();
+  parameters.Threads = filter.GetNumberOfThreads();
+  return parameters;
+}
 } // namespace vtkDelaunayMLSConversion
 
 #endif
