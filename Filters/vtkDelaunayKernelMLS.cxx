@@ -168,32 +168,7 @@ int vtkDelaunayKernelMLS::RequestData(vtkInformation*,
 void vtkDelaunayKernelMLS::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "SpreadMode: " << (this->SpreadMode == 0 ? "OneRing" : "Ball") << "\n";
-  os << indent << "SpreadCenter: " << (this->SpreadCenter == 0 ? "AtPoint" : "AtSurfaceVertex")
-     << "\n";
-  os << indent << "Kernel: " << (this->Kernel == 0 ? "Box" : "Gaussian") << "\n";
-  os << indent
-     << "KeepRule: " << (this->KeepRule == 0 ? "NearAnySurfaceVertex" : "NearNearestSurfaceVertex")
-     << "\n";
-  os << indent << "PolynomialDegree: " << this->PolynomialDegree << "\n";
-  os << indent << "NumberOfPasses: " << this->NumberOfPasses << "\n";
-  os << indent << "MinimumPointsQuadratic: " << this->MinimumPointsQuadratic << "\n";
-  os << indent << "MinimumPointsPlane: " << this->MinimumPointsPlane << "\n";
-  os << indent << "RadiusClamp: " << this->RadiusClamp << "\n";
-  os << indent << "ResidualThreshold: " << this->ResidualThreshold << "\n";
-  os << indent << "SameSideTolerance: " << this->SameSideTolerance << "\n";
-  os << indent << "SheetGapRatio: " << this->SheetGapRatio << "\n";
-  os << indent << "SheetGapNoiseWidths: " << this->SheetGapNoiseWidths << "\n";
-  os << indent << "MaximumSpreadSize: " << this->MaximumSpreadSize << "\n";
-  os << indent << "SpreadSizeNoiseFactor: " << this->SpreadSizeNoiseFactor << "\n";
-  os << indent << "KeepNoiseWidths: " << this->KeepNoiseWidths << "\n";
-  os << indent << "MaximumMoveNoiseWidths: " << this->MaximumMoveNoiseWidths << "\n";
-  os << indent << "OverSurfaceVotes: " << this->OverSurfaceVotes << "\n";
-  os << indent << "LayerProbeVotes: " << this->LayerProbeVotes << "\n";
-  os << indent << "MaximumResidualNoiseWidths: " << this->MaximumResidualNoiseWidths << "\n";
-  os << indent << "MinimumSpreadSize: " << this->MinimumSpreadSize << "\n";
-  os << indent << "RemoveFloatingPoints: " << (this->RemoveFloatingPoints ? "On" : "Off") << "\n";
-  os << indent << "DropOutliers: " << (this->DropOutliers ? "On" : "Off") << "\n";
+  conversion::PrintMlsProperties(os, indent, *this);
   os << indent << "SpreadScale: " << this->SpreadScale << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

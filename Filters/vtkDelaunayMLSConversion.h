@@ -9,7 +9,8 @@
 #define vtkDelaunayMLSConversion_h
 
 #include "dmlsPipeline.h"
-#include "vtkType.h" // For vtkIdType
+#include "vtkIndent.h" // For vtkIndent
+#include "vtkType.h"   // For vtkIdType
 
 #include <cstdint>
 #include <vector>
@@ -122,6 +123,37 @@ dmls::MlsParameters MlsParametersOf(Filter& filter)
   parameters.SpreadScale = filter.GetSpreadScale();
   parameters.Threads = filter.GetNumberOfThreads();
   return parameters;
+}
+/** PrintSelf's lines for the MLS properties of such a filter. */
+template<typename Filter>
+void PrintMlsProperties(ostream& os, vtkIndent indent, Filter& filter)
+{
+  os << indent << "SpreadMode: " << (filter.GetSpreadMode() == 0 ? "OneRing" : "Ball") << "\n";
+  os << indent
+     << "SpreadCenter: " << (filter.GetSpreadCenter() == 0 ? "AtPoint" : "AtSurfaceVertex") << "\n";
+  os << indent << "Kernel: " << (filter.GetKernel() == 0 ? "Box" : "Gaussian") << "\n";
+  os << indent << "KeepRule: "
+     << (filter.GetKeepRule() == 0 ? "NearAnySurfaceVertex" : "NearNearestSurfaceVertex") << "\n";
+  os << indent << "PolynomialDegree: " << filter.GetPolynomialDegree() << "\n";
+  os << indent << "NumberOfPasses: " << filter.GetNumberOfPasses() << "\n";
+  os << indent << "MinimumPointsQuadratic: " << filter.GetMinimumPointsQuadratic() << "\n";
+  os << indent << "MinimumPointsPlane: " << filter.GetMinimumPointsPlane() << "\n";
+  os << indent << "RadiusClamp: " << filter.GetRadiusClamp() << "\n";
+  os << indent << "ResidualThreshold: " << filter.GetResidualThreshold() << "\n";
+  os << indent << "SameSideTolerance: " << filter.GetSameSideTolerance() << "\n";
+  os << indent << "SheetGapRatio: " << filter.GetSheetGapRatio() << "\n";
+  os << indent << "SheetGapNoiseWidths: " << filter.GetSheetGapNoiseWidths() << "\n";
+  os << indent << "MaximumSpreadSize: " << filter.GetMaximumSpreadSize() << "\n";
+  os << indent << "SpreadSizeNoiseFactor: " << filter.GetSpreadSizeNoiseFactor() << "\n";
+  os << indent << "KeepNoiseWidths: " << filter.GetKeepNoiseWidths() << "\n";
+  os << indent << "MaximumMoveNoiseWidths: " << filter.GetMaximumMoveNoiseWidths() << "\n";
+  os << indent << "OverSurfaceVotes: " << filter.GetOverSurfaceVotes() << "\n";
+  os << indent << "LayerProbeVotes: " << filter.GetLayerProbeVotes() << "\n";
+  os << indent << "MaximumResidualNoiseWidths: " << filter.GetMaximumResidualNoiseWidths() << "\n";
+  os << indent << "MinimumSpreadSize: " << filter.GetMinimumSpreadSize() << "\n";
+  os << indent << "RemoveFloatingPoints: " << (filter.GetRemoveFloatingPoints() ? "On" : "Off")
+     << "\n";
+  os << indent << "DropOutliers: " << (filter.GetDropOutliers() ? "On" : "Off") << "\n";
 }
 } // namespace vtkDelaunayMLSConversion
 
