@@ -39,16 +39,7 @@ int vtkDelaunayBigBallClassifier::RequestData(vtkInformation*,
     vtkWarningMacro("empty input: nothing to classify");
     return 1;
   }
-  dmls::ClassifierParameters parameters;
-  parameters.Rho = this->Rho;
-  parameters.KNeighbors = this->KNeighbors;
-  parameters.Rule = static_cast<dmls::BigBallRule>(this->BigBallRule != 0);
-  parameters.ThetaFF = this->ThetaFF;
-  parameters.ThetaIF = this->ThetaIF;
-  parameters.TraverseSparseCells = this->TraverseSparseCells;
-  parameters.OutlierSpacingFactor = this->OutlierSpacingFactor;
-  parameters.Labeling = static_cast<dmls::LabelingMethod>(this->Labeling != 0);
-  parameters.Threads = this->NumberOfThreads;
+  const dmls::ClassifierParameters parameters = conversion::ClassifierParametersOf(*this);
   try
   {
     const std::vector<double> xyz = conversion::Coordinates(input);

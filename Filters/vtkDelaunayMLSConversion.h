@@ -90,6 +90,46 @@ void PassThrough(vtkPointSet* input,
   vtkPolyData* output,
   vtkPolyData* outliers);
 /**
+ * The classifier's parameters set on a filter with its properties
+ * (vtkDelaunayBigBallClassifier, vtkDelaunayMLSSmoothing).
+ */
+template<typename Filter>
+dmls::ClassifierParameters ClassifierParametersOf(Filter& filter)
+{
+  dmls::ClassifierParameters parameters;
+  parameters.Rho = filter.GetRho();
+  parameters.KNeighbors = filter.GetKNeighbors();
+  parameters.Rule = static_cast<dmls::BigBallRule>(filter.GetBigBallRule() != 0);
+  parameters.ThetaFF = filter.GetThetaFF();
+  parameters.ThetaIF = filter.GetThetaIF();
+  parameters.TraverseSparseCells = filter.GetTraverseSparseCells();
+  parameters.OutlierSpacingFactor = filter.GetOutlierSpacingFactor();
+  parameters.Labeling = static_cast<dmls::LabelingMethod>(filter.GetLabeling() != 0);
+  parameters.Threads = filter.GetNumberOfThreads();
+  return parameters;
+}
+
+/**
+ * The Cocone parameters set on a filter with its properties
+ * (vtkDelaunayPreliminarySurface, vtkDelaunayMLSSmoothing).
+ */
+template<typename Filter>
+dmls::CoconeParameters CoconeParametersOf(Filter& filter)
+{
+  dmls::CoconeParameters parameters;
+  parameters.CoconeAngle = filter.GetCoconeAngle();
+  parameters.MaximumEdgeFactor = filter.GetMaximumEdgeFactor();
+  parameters.SparseSampleFactor = filter.GetSparseSampleFactor();
+  parameters.SparseLayerFactor = filter.GetSparseLayerFactor();
+  parameters.EdgeSpacingFactor = filter.GetEdgeSpacingFactor();
+  parameters.MinimumComponentFraction = filter.GetMinimumComponentFraction();
+  parameters.Manifold = filter.GetManifoldSurface();
+  parameters.MaximumHoleEdges = filter.GetMaximumHoleEdges();
+  parameters.Threads = filter.GetNumberOfThreads();
+  return parameters;
+}
+
+/**
  * The MLS parameters set on a filter with the MLS properties
  * (vtkDelaunayKernelMLS, vtkDelaunayMLSSmoothing), which share their names.
  */

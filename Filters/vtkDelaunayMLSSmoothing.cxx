@@ -47,26 +47,10 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
   }
 
   dmls::PipelineParameters parameters;
-  parameters.Classifier.Rho = this->Rho;
-  parameters.Classifier.KNeighbors = this->KNeighbors;
-  parameters.Classifier.Rule = static_cast<dmls::BigBallRule>(this->BigBallRule != 0);
-  parameters.Classifier.ThetaFF = this->ThetaFF;
-  parameters.Classifier.ThetaIF = this->ThetaIF;
-  parameters.Classifier.TraverseSparseCells = this->TraverseSparseCells;
-  parameters.Classifier.OutlierSpacingFactor = this->OutlierSpacingFactor;
-  parameters.Classifier.Labeling = static_cast<dmls::LabelingMethod>(this->Labeling != 0);
-  parameters.Classifier.Threads = this->NumberOfThreads;
+  parameters.Classifier = conversion::ClassifierParametersOf(*this);
   parameters.Classifier.KeepBalls = this->GenerateBalls;
   parameters.Side = static_cast<dmls::SampleSide>(this->SampleSide != 0);
-  parameters.Cocone.CoconeAngle = this->CoconeAngle;
-  parameters.Cocone.MaximumEdgeFactor = this->MaximumEdgeFactor;
-  parameters.Cocone.SparseSampleFactor = this->SparseSampleFactor;
-  parameters.Cocone.SparseLayerFactor = this->SparseLayerFactor;
-  parameters.Cocone.EdgeSpacingFactor = this->EdgeSpacingFactor;
-  parameters.Cocone.MinimumComponentFraction = this->MinimumComponentFraction;
-  parameters.Cocone.Manifold = this->ManifoldSurface;
-  parameters.Cocone.MaximumHoleEdges = this->MaximumHoleEdges;
-  parameters.Cocone.Threads = this->NumberOfThreads;
+  parameters.Cocone = conversion::CoconeParametersOf(*this);
   parameters.Mls = conversion::MlsParametersOf(*this);
 
   const double finalShare = this->GenerateFinalSurface ? 0.85 : 0.97;

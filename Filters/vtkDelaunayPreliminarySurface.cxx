@@ -44,16 +44,7 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
     vtkErrorMacro("invalid parameter: SampleSelection must be 0 (ball labels) or 1 (all points)");
     return 0;
   }
-  dmls::CoconeParameters parameters;
-  parameters.CoconeAngle = this->CoconeAngle;
-  parameters.MaximumEdgeFactor = this->MaximumEdgeFactor;
-  parameters.SparseSampleFactor = this->SparseSampleFactor;
-  parameters.SparseLayerFactor = this->SparseLayerFactor;
-  parameters.EdgeSpacingFactor = this->EdgeSpacingFactor;
-  parameters.MinimumComponentFraction = this->MinimumComponentFraction;
-  parameters.Manifold = this->ManifoldSurface;
-  parameters.MaximumHoleEdges = this->MaximumHoleEdges;
-  parameters.Threads = this->NumberOfThreads;
+  const dmls::CoconeParameters parameters = conversion::CoconeParametersOf(*this);
   try
   {
     parameters.Validate();
