@@ -15,21 +15,93 @@
 
 namespace dmls
 {
-std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_t>& nodes,
-  const std::vector<Vec3>& nodePositions,
+namespace
+{
+/** An edge of the k-nearest graph, weighted by |cos| between its ends' normals. */
+struct Edge
+{
+  double Weight;
+  std::uint32_t A, B;
+};
+
+/** Heavier first, ties by their ends: a total order, whatever the thread count. */
+bool Heavier(const Edge& x, const Edge& y)
+{
+  if (x.Weight != y.Weight)
+  {
+    return x.Weight > y.Weight;
+  }
+  return x.A != y.A ? x.A < y.A : x.B < y.B;
+}
+
+/**
+ * Heaviest first: a radix sort on the leading 32 bits of the weights (in
+ * [0, 1], where larger doubles have larger bit patterns), then each run of
+ * equal leading bits by the full order. The same sequence as std::sort with
+ * Heavier, without its comparisons of random weights, whose branches
+ * mispredict.
+ */
+void SortHeaviestFirst(std::vector<Edge>& edges)
+{
+  auto key = [](const Edge& edge)
+  {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &edge.Weight, sizeof bits);
+    return ~static_cast<std::uint32_t>(bits >> 32); // descending
+  };
+  std::vector<Edge> buffer(edges.size());
+  for (int shift = 0; shift < 32; shift += 8)
+  {
+    std::array<std::size_t, 257> start{};
+    for (const Edge& edge : edges)
+    {
+      ++start[((key(edge) >> shift) & 0xff) + 1];
+    }
+    if (std::find(start.begin() + 1, start.end(), edges.size()) != start.end())
+    {
+      continue; // one byte value for all: the pass would not move anything
+    }
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    for (const Edge& edge : edges)
+    {
+      buffer[start[(key(edge) >> shift) & 0xff]++] = edge;
+    }
+    edges.swap(buffer);
+  }
+  for (std::size_t first = 0; first < edges.size();)
+  {
+    std::size_t last = first + 1;
+    while (last < edges.size() && key(edges[last]) == key(edges[first]))
+    {
+      ++last;
+    }
+    if (last - first > 1)
+    {
+      std::sort(edges.begin() + static_cast<std::ptrdiff_t>(first),
+        edges.begin() + static_cast<std::ptrdiff_t>(last),
+        Heavier);
+    }
+    first = last;
+  }
+}
+
+std::uint32_t FindRoot(std::vector<std::uint32_t>& parent, std::uint32_t x)
+{
+  while (parent[x] != x)
+  {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+/** Each node's k nearest other nodes (itself where fewer exist), k per node. */
+std::vector<std::uint32_t> NearestNodes(const std::vector<Vec3>& nodePositions,
   const KdTree& tree,
-  std::vector<Vec3>& normals,
-  const std::vector<Vec3>& inside,
+  std::size_t k,
   int threads)
 {
-  const std::size_t m = nodes.size();
-  std::vector<std::uint8_t> flipped(m, 0);
-  if (m < 2)
-  {
-    return flipped;
-  }
-  constexpr std::size_t neighborCount = 8;
-  const std::size_t k = std::min(neighborCount, m - 1);
+  const std::size_t m = nodePositions.size();
   std::vector<std::uint32_t> nearest(m * k);
   ParallelFor(m,
     threads,
@@ -47,79 +119,26 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
       }
     },
     {});
-  // Maximum spanning forest of the k-nearest graph weighted by |cos| between
-  // normals (Kruskal). Edges are ordered by weight, ties by their ends, so the
-  // forest does not depend on the thread count.
-  struct Edge
-  {
-    double Weight;
-    std::uint32_t A, B;
-  };
+  return nearest;
+}
+
+/**
+ * The graph's edges, in sorted runs: each thread gathers and sorts the edges
+ * of its own nodes, and the spanning forest merges the runs as it goes.
+ */
+std::vector<std::vector<Edge>> SortedEdgeRuns(const std::vector<std::uint32_t>& nodes,
+  const std::vector<Vec3>& normals,
+  const std::vector<std::uint32_t>& nearest,
+  std::size_t k,
+  int threads)
+{
+  const std::size_t m = nodes.size();
   auto isNeighbor = [&](std::size_t of, std::size_t other)
   {
     const auto begin = nearest.begin() + static_cast<std::ptrdiff_t>(of * k);
     return std::find(begin, begin + static_cast<std::ptrdiff_t>(k), other) !=
       begin + static_cast<std::ptrdiff_t>(k);
   };
-  auto heavier = [](const Edge& x, const Edge& y)
-  {
-    if (x.Weight != y.Weight)
-    {
-      return x.Weight > y.Weight;
-    }
-    return x.A != y.A ? x.A < y.A : x.B < y.B;
-  };
-  // Heaviest first: a radix sort on the leading 32 bits of the weights (in
-  // [0, 1], where larger doubles have larger bit patterns), then each run of
-  // equal leading bits by the full order. The same sequence as std::sort
-  // with `heavier`, without its comparisons of random weights, whose
-  // branches mispredict.
-  auto sortHeaviestFirst = [&heavier](std::vector<Edge>& edges)
-  {
-    auto key = [](const Edge& edge)
-    {
-      std::uint64_t bits = 0;
-      std::memcpy(&bits, &edge.Weight, sizeof bits);
-      return ~static_cast<std::uint32_t>(bits >> 32); // descending
-    };
-    std::vector<Edge> buffer(edges.size());
-    for (int shift = 0; shift < 32; shift += 8)
-    {
-      std::array<std::size_t, 257> start{};
-      for (const Edge& edge : edges)
-      {
-        ++start[((key(edge) >> shift) & 0xff) + 1];
-      }
-      if (std::find(start.begin() + 1, start.end(), edges.size()) != start.end())
-      {
-        continue; // one byte value for all: the pass would not move anything
-      }
-      std::partial_sum(start.begin(), start.end(), start.begin());
-      for (const Edge& edge : edges)
-      {
-        buffer[start[(key(edge) >> shift) & 0xff]++] = edge;
-      }
-      edges.swap(buffer);
-    }
-    for (std::size_t first = 0; first < edges.size();)
-    {
-      std::size_t last = first + 1;
-      while (last < edges.size() && key(edges[last]) == key(edges[first]))
-      {
-        ++last;
-      }
-      if (last - first > 1)
-      {
-        std::sort(edges.begin() + static_cast<std::ptrdiff_t>(first),
-          edges.begin() + static_cast<std::ptrdiff_t>(last),
-          heavier);
-      }
-      first = last;
-    }
-  };
-  // Each thread gathers and sorts the edges of its own nodes; Kruskal below
-  // merges the sorted runs as it goes. The order is total, so the merged
-  // sequence is the same whatever the thread count.
   const std::size_t runs = std::max<std::size_t>(
     1, std::min<std::size_t>(static_cast<std::size_t>(ResolveThreadCount(threads)), m / 65536));
   std::vector<std::vector<Edge>> runEdges(runs);
@@ -143,8 +162,30 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
           }
         }
       }
-      sortHeaviestFirst(own);
+      SortHeaviestFirst(own);
     });
+  return runEdges;
+}
+
+/** A spanning forest as adjacency lists, and the pieces it is cut into. */
+struct SpanningForest
+{
+  std::vector<std::size_t> Offset;
+  std::vector<std::uint32_t> Adjacent;
+  /** Per node: its piece, numbered from 0 in the order of the nodes' first appearance. */
+  std::vector<std::uint32_t> Piece;
+  std::uint32_t Pieces = 0;
+};
+
+/**
+ * Kruskal over the merged runs (heaviest first). The tree is cut into pieces
+ * where it has to cross a bend (sharp edges, thin parts, unreliable normals):
+ * each piece is voted on separately, so a wrong sign cannot travel far.
+ * Measured: lower cuts flip more normals (README).
+ */
+SpanningForest MaximumSpanningForest(std::vector<std::vector<Edge>>& runEdges, std::size_t m)
+{
+  const std::size_t runs = runEdges.size();
   std::vector<std::size_t> runNext(runs, 0);
   // The heaviest edge not yet taken from any run, or null when all are taken.
   auto nextEdge = [&]() -> const Edge*
@@ -153,7 +194,7 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
     for (std::size_t r = 0; r < runs; ++r)
     {
       if (runNext[r] < runEdges[r].size() &&
-        (best == runs || heavier(runEdges[r][runNext[r]], runEdges[best][runNext[best]])))
+        (best == runs || Heavier(runEdges[r][runNext[r]], runEdges[best][runNext[best]])))
       {
         best = r;
       }
@@ -163,25 +204,15 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
   std::vector<std::uint32_t> forest(m), pieceOf(m);
   std::iota(forest.begin(), forest.end(), 0u);
   std::iota(pieceOf.begin(), pieceOf.end(), 0u);
-  auto find = [](std::vector<std::uint32_t>& parent, std::uint32_t x)
-  {
-    while (parent[x] != x)
-    {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  };
-  // The tree is cut into pieces where it has to cross a bend (sharp edges, thin
-  // parts, unreliable normals): each piece is voted on separately, so a wrong
-  // sign cannot travel far. Measured: lower cuts flip more normals (README).
   constexpr double cut = 0.95;
-  std::vector<std::size_t> treeOffset(m + 1, 0);
+  SpanningForest result;
+  std::vector<std::size_t>& treeOffset = result.Offset;
+  treeOffset.assign(m + 1, 0);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> treeEdges;
   treeEdges.reserve(m);
   for (const Edge* edge = nextEdge(); edge; edge = nextEdge())
   {
-    const std::uint32_t ra = find(forest, edge->A), rb = find(forest, edge->B);
+    const std::uint32_t ra = FindRoot(forest, edge->A), rb = FindRoot(forest, edge->B);
     if (ra == rb)
     {
       continue;
@@ -193,7 +224,7 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
     ++treeOffset[edge->B + 1];
     if (edge->Weight >= cut)
     {
-      const std::uint32_t pa = find(pieceOf, edge->A), pb = find(pieceOf, edge->B);
+      const std::uint32_t pa = FindRoot(pieceOf, edge->A), pb = FindRoot(pieceOf, edge->B);
       pieceOf[std::max(pa, pb)] = std::min(pa, pb);
     }
     if (spanning)
@@ -206,7 +237,8 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
   {
     treeOffset[a + 1] += treeOffset[a];
   }
-  std::vector<std::uint32_t> treeAdjacent(treeOffset[m]);
+  std::vector<std::uint32_t>& treeAdjacent = result.Adjacent;
+  treeAdjacent.assign(treeOffset[m], 0);
   {
     std::vector<std::size_t> fill(treeOffset.begin(), treeOffset.end() - 1);
     for (const auto& te : treeEdges)
@@ -215,10 +247,29 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
       treeAdjacent[fill[te.second]++] = te.first;
     }
   }
-  // Signs along the tree from the lowest index of each tree; pieces numbered.
+  std::vector<std::uint32_t> pieceNumber(m, std::numeric_limits<std::uint32_t>::max());
+  result.Piece.assign(m, 0);
+  for (std::uint32_t a = 0; a < m; ++a)
+  {
+    std::uint32_t& number = pieceNumber[FindRoot(pieceOf, a)];
+    if (number == std::numeric_limits<std::uint32_t>::max())
+    {
+      number = result.Pieces++;
+    }
+    result.Piece[a] = number;
+  }
+  return result;
+}
+
+/** Signs along the forest from the lowest index of each tree: +1 keeps a normal, -1 flips it. */
+std::vector<std::int8_t> PropagateSigns(const SpanningForest& forest,
+  const std::vector<std::uint32_t>& nodes,
+  const std::vector<Vec3>& normals)
+{
+  const std::size_t m = nodes.size();
+  const std::vector<std::size_t>& treeOffset = forest.Offset;
+  const std::vector<std::uint32_t>& treeAdjacent = forest.Adjacent;
   std::vector<std::int8_t> sign(m, 0);
-  std::vector<std::uint32_t> piece(m, 0), pieceNumber(m, std::numeric_limits<std::uint32_t>::max());
-  std::uint32_t pieces = 0;
   std::vector<std::uint32_t> stack;
   for (std::uint32_t root = 0; root < m; ++root)
   {
@@ -244,24 +295,41 @@ std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_
       }
     }
   }
-  for (std::uint32_t a = 0; a < m; ++a)
+  return sign;
+}
+} // namespace
+
+std::vector<std::uint8_t> OrientAlongSpanningTree(const std::vector<std::uint32_t>& nodes,
+  const std::vector<Vec3>& nodePositions,
+  const KdTree& tree,
+  std::vector<Vec3>& normals,
+  const std::vector<Vec3>& inside,
+  int threads)
+{
+  const std::size_t m = nodes.size();
+  std::vector<std::uint8_t> flipped(m, 0);
+  if (m < 2)
   {
-    std::uint32_t& number = pieceNumber[find(pieceOf, a)];
-    if (number == std::numeric_limits<std::uint32_t>::max())
-    {
-      number = pieces++;
-    }
-    piece[a] = number;
+    return flipped;
   }
-  std::vector<double> vote(pieces, 0.0);
+  constexpr std::size_t neighborCount = 8;
+  const std::size_t k = std::min(neighborCount, m - 1);
+  const std::vector<std::uint32_t> nearest = NearestNodes(nodePositions, tree, k, threads);
+  // Maximum spanning forest of the k-nearest graph weighted by |cos| between
+  // normals (Kruskal). Edges are ordered by weight, ties by their ends, so the
+  // forest does not depend on the thread count.
+  std::vector<std::vector<Edge>> runEdges = SortedEdgeRuns(nodes, normals, nearest, k, threads);
+  const SpanningForest forest = MaximumSpanningForest(runEdges, m);
+  const std::vector<std::int8_t> sign = PropagateSigns(forest, nodes, normals);
+  std::vector<double> vote(forest.Pieces, 0.0);
   for (std::size_t a = 0; a < m; ++a)
   {
-    vote[piece[a]] += sign[a] * Dot(normals[nodes[a]], inside[nodes[a]]);
+    vote[forest.Piece[a]] += sign[a] * Dot(normals[nodes[a]], inside[nodes[a]]);
   }
   for (std::size_t a = 0; a < m; ++a)
   {
     // Normals must point away from the inside: a piece voting "inward" flips.
-    if ((sign[a] < 0) != (vote[piece[a]] > 0.0))
+    if ((sign[a] < 0) != (vote[forest.Piece[a]] > 0.0))
     {
       normals[nodes[a]] = -1.0 * normals[nodes[a]];
       flipped[a] = 1;
