@@ -39,6 +39,114 @@ std::uint64_t EdgeKey(std::uint32_t a, std::uint32_t b)
   return (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
 }
 
+/** Whether a -> b follows the stored winding of triangle x. */
+bool Winds(const std::array<std::uint32_t, 3>& x, std::uint32_t a, std::uint32_t b)
+{
+  return (x[0] == a && x[1] == b) || (x[1] == a && x[2] == b) || (x[2] == a && x[0] == b);
+}
+
+/**
+ * Per triangle, whether it must be flipped to wind consistently with its
+ * neighbours across shared edges (`sharing`: the one or two triangles of each
+ * edge), walking from the lowest triangle of each patch.
+ */
+std::vector<std::int8_t> ConsistentWindings(
+  const std::vector<std::array<std::uint32_t, 3>>& triangles,
+  std::unordered_map<std::uint64_t, std::array<std::size_t, 2>>& sharing)
+{
+  constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  const std::size_t count = triangles.size();
+  std::vector<std::int8_t> flipped(count, -1);
+  // Whether triangle t, as oriented, runs a -> b.
+  auto follows = [&](std::size_t t, std::uint32_t a, std::uint32_t b)
+  { return Winds(triangles[t], a, b) != (flipped[t] == 1); };
+  std::vector<std::size_t> stack;
+  for (std::size_t seed = 0; seed < count; ++seed)
+  {
+    if (flipped[seed] >= 0)
+    {
+      continue;
+    }
+    flipped[seed] = 0;
+    stack.assign(1, seed);
+    while (!stack.empty())
+    {
+      const std::size_t t = stack.back();
+      stack.pop_back();
+      for (int k = 0; k < 3; ++k)
+      {
+        const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+        const auto& pair = sharing[EdgeKey(a, b)];
+        const std::size_t other = pair[0] == t ? pair[1] : pair[0];
+        if (other == none || flipped[other] >= 0)
+        {
+          continue;
+        }
+        // A neighbour runs the shared edge the other way.
+        flipped[other] = Winds(triangles[other], a, b) == follows(t, a, b) ? 1 : 0;
+        stack.push_back(other);
+      }
+    }
+  }
+  return flipped;
+}
+
+/**
+ * Triangles closing the hole bounded by `loop` (its vertices in order), by
+ * cutting off the ear with the shortest diagonal until three vertices are
+ * left; a diagonal may not be an edge of the surface (`edgeUse`) nor one cut
+ * before. False, and `fill` incomplete, when no ear can be cut. `loop` is
+ * consumed.
+ */
+bool FillHoleByEars(std::vector<std::uint32_t>& loop,
+  const std::unordered_map<std::uint64_t, std::uint8_t>& edgeUse,
+  const std::vector<Vec3>& points,
+  std::vector<std::array<std::uint32_t, 3>>& fill)
+{
+  fill.clear();
+  std::vector<std::uint64_t> diagonals;
+  bool closed = true;
+  while (loop.size() > 3)
+  {
+    std::size_t best = loop.size();
+    double shortest = std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < loop.size(); ++i)
+    {
+      const std::uint32_t a = loop[(i + loop.size() - 1) % loop.size()];
+      const std::uint32_t b = loop[(i + 1) % loop.size()];
+      const std::uint64_t diagonal = EdgeKey(a, b);
+      const auto used = edgeUse.find(diagonal);
+      if ((used != edgeUse.end() && used->second > 0) ||
+        std::find(diagonals.begin(), diagonals.end(), diagonal) != diagonals.end())
+      {
+        continue;
+      }
+      const double length = Distance(points[a], points[b]);
+      if (length < shortest)
+      {
+        shortest = length;
+        best = i;
+      }
+    }
+    if (best == loop.size())
+    {
+      closed = false;
+      break;
+    }
+    const std::uint32_t a = loop[(best + loop.size() - 1) % loop.size()];
+    const std::uint32_t b = loop[(best + 1) % loop.size()];
+    fill.push_back({ a, loop[best], b });
+    diagonals.push_back(EdgeKey(a, b));
+    loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  if (!closed)
+  {
+    return false;
+  }
+  fill.push_back({ loop[0], loop[1], loop[2] });
+  return true;
+}
+
 /**
  * Close the holes of an edge-manifold triangle set whose boundary loop has at
  * most `maximumEdges` edges and no vertex twice. The loop's edges must come
@@ -72,43 +180,10 @@ bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
       (pair[0] == none ? pair[0] : pair[1]) = t;
     }
   }
-  std::vector<std::int8_t> flipped(count, -1);
-  // Whether a -> b follows the stored winding of triangle t, and the winding as oriented.
-  auto winds = [&](std::size_t t, std::uint32_t a, std::uint32_t b)
-  {
-    const auto& x = triangles[t];
-    return (x[0] == a && x[1] == b) || (x[1] == a && x[2] == b) || (x[2] == a && x[0] == b);
-  };
+  const std::vector<std::int8_t> flipped = ConsistentWindings(triangles, sharing);
+  // Whether triangle t, as oriented, runs a -> b.
   auto follows = [&](std::size_t t, std::uint32_t a, std::uint32_t b)
-  { return winds(t, a, b) != (flipped[t] == 1); };
-  std::vector<std::size_t> stack;
-  for (std::size_t seed = 0; seed < count; ++seed)
-  {
-    if (flipped[seed] >= 0)
-    {
-      continue;
-    }
-    flipped[seed] = 0;
-    stack.assign(1, seed);
-    while (!stack.empty())
-    {
-      const std::size_t t = stack.back();
-      stack.pop_back();
-      for (int k = 0; k < 3; ++k)
-      {
-        const std::uint32_t a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-        const auto& pair = sharing[EdgeKey(a, b)];
-        const std::size_t other = pair[0] == t ? pair[1] : pair[0];
-        if (other == none || flipped[other] >= 0)
-        {
-          continue;
-        }
-        // A neighbour runs the shared edge the other way.
-        flipped[other] = winds(other, a, b) == follows(t, a, b) ? 1 : 0;
-        stack.push_back(other);
-      }
-    }
-  }
+  { return Winds(triangles[t], a, b) != (flipped[t] == 1); };
   // Whether triangles `from` and `to` share a fan around vertex v.
   std::vector<std::size_t> fan;
   auto sameFan = [&](std::uint32_t v, std::size_t from, std::size_t to)
@@ -234,47 +309,10 @@ bool CloseSmallHoles(std::vector<std::array<std::uint32_t, 3>>& triangles,
     {
       continue;
     }
-    fill.clear();
-    std::vector<std::uint64_t> diagonals;
-    bool closed = true;
-    while (loop.size() > 3)
-    {
-      std::size_t best = loop.size();
-      double shortest = std::numeric_limits<double>::max();
-      for (std::size_t i = 0; i < loop.size(); ++i)
-      {
-        const std::uint32_t a = loop[(i + loop.size() - 1) % loop.size()];
-        const std::uint32_t b = loop[(i + 1) % loop.size()];
-        const std::uint64_t diagonal = EdgeKey(a, b);
-        const auto used = edgeUse.find(diagonal);
-        if ((used != edgeUse.end() && used->second > 0) ||
-          std::find(diagonals.begin(), diagonals.end(), diagonal) != diagonals.end())
-        {
-          continue;
-        }
-        const double length = Distance(points[a], points[b]);
-        if (length < shortest)
-        {
-          shortest = length;
-          best = i;
-        }
-      }
-      if (best == loop.size())
-      {
-        closed = false;
-        break;
-      }
-      const std::uint32_t a = loop[(best + loop.size() - 1) % loop.size()];
-      const std::uint32_t b = loop[(best + 1) % loop.size()];
-      fill.push_back({ a, loop[best], b });
-      diagonals.push_back(EdgeKey(a, b));
-      loop.erase(loop.begin() + static_cast<std::ptrdiff_t>(best));
-    }
-    if (!closed)
+    if (!FillHoleByEars(loop, edgeUse, points, fill))
     {
       continue;
     }
-    fill.push_back({ loop[0], loop[1], loop[2] });
     anyClosed = true;
     for (const auto& t : fill)
     {
