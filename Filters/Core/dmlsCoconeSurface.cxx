@@ -798,6 +798,15 @@ void ExtractManifold(std::vector<std::array<std::uint32_t, 3>>& candidates,
   const std::vector<Vec3>& pole,
   const CoconeParameters& parameters)
 {
+  // In canonical order first: the candidates come in the triangulation's
+  // storage order, and each with its cell's vertex order, which follow the
+  // insertion history (a real scan's thread count changed them), while the
+  // greedy choice below breaks ties of its keys by position.
+  for (auto& tri : candidates)
+  {
+    std::sort(tri.begin(), tri.end());
+  }
+  std::sort(candidates.begin(), candidates.end());
   // Greedy selection: best-aligned triangles first (the worst vertex decides),
   // each edge taking at most two triangles.
   std::vector<std::pair<double, std::size_t>> order;

@@ -338,6 +338,16 @@ if (EXISTS "${_cli_bunny}")
 
   delaunaymls_cli_test(bunny.keep-outliers ARGS "${_cli_bunny}" -o all.ply --keep-outliers -q
     STDOUT_EMPTY THEN covers "${_cli_bunny}" all.ply THEN2 array all.ply Outlier)
+  # A real scan's quantized coordinates tie many of Cocone's candidates: the
+  # manifold surface's greedy choice must not depend on the thread count.
+  foreach (_threads IN ITEMS 1 2)
+    delaunaymls_cli_test(bunny.manifold-threads-${_threads} ARGS "${_cli_bunny}" -o out.ply
+      --preliminary-surface manifold.vtp --manifold-surface --threads ${_threads} -q
+      DIR bunny-manifold-${_threads} SETUP cli_bunny_manifold_${_threads} EXISTS manifold.vtp)
+  endforeach ()
+  delaunaymls_cli_assert(bunny.manifold-same-for-threads bunny-manifold-1
+    "cli_bunny_manifold_1;cli_bunny_manifold_2" same-cells manifold.vtp
+    ../bunny-manifold-2/manifold.vtp)
 else ()
   message(STATUS "DelaunayMLS: ${_cli_bunny} not found, the cli.bunny tests are left out")
 endif ()

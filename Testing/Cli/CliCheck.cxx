@@ -354,6 +354,39 @@ int Check(const std::vector<std::string>& a)
     points->SetPoints(ours->GetPoints());
     Compare(points, ReadWithVTK(a[1]), "our reader", "vtkPLYReader", false);
   }
+  else if (command == "same-cells" && n == 3)
+  {
+    // The same polygons over the same points, in the same order.
+    vtkSmartPointer<vtkPolyData> x = ReadWithVTK(a[1]);
+    vtkSmartPointer<vtkPolyData> y = ReadWithVTK(a[2]);
+    vtkNew<vtkPolyData> xPoints, yPoints;
+    xPoints->SetPoints(x->GetPoints());
+    yPoints->SetPoints(y->GetPoints());
+    Compare(xPoints, yPoints, a[1], a[2], false);
+    if (x->GetNumberOfPolys() != y->GetNumberOfPolys())
+    {
+      Fail(a[1] + " has " + std::to_string(x->GetNumberOfPolys()) + " polygons, " + a[2] + " " +
+        std::to_string(y->GetNumberOfPolys()));
+    }
+    vtkNew<vtkIdList> xIds, yIds;
+    vtkCellArray* xCells = x->GetPolys();
+    vtkCellArray* yCells = y->GetPolys();
+    xCells->InitTraversal();
+    yCells->InitTraversal();
+    for (vtkIdType c = 0; xCells->GetNextCell(xIds) && yCells->GetNextCell(yIds); ++c)
+    {
+      bool same = xIds->GetNumberOfIds() == yIds->GetNumberOfIds();
+      for (vtkIdType k = 0; same && k < xIds->GetNumberOfIds(); ++k)
+      {
+        same = xIds->GetId(k) == yIds->GetId(k);
+      }
+      if (!same)
+      {
+        Fail("polygon " + std::to_string(c) + " differs between " + a[1] + " and " + a[2]);
+      }
+    }
+    std::cout << x->GetNumberOfPolys() << " polygons compared\n";
+  }
   else if (command == "cells" && n == 3)
   {
     vtkSmartPointer<vtkPolyData> data = ReadWithVTK(a[1]);

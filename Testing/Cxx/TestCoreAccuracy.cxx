@@ -406,6 +406,22 @@ int main(int argc, char* argv[])
     const dmlsbench::NoisyCase large = truth.Make(spec);
     const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, large);
     Check(sameForThreads, "bunny00 30K: 1 and 2 threads give identical output", sameForThreads, 1);
+    // The manifold preliminary surface (and the final surface, which is always
+    // manifold) is chosen greedily among Cocone's candidates; the choice must
+    // not follow the triangulation's storage order.
+    auto manifoldSurface = [&large](int threads)
+    {
+      std::vector<double> xyz;
+      for (const auto& p : large.Points)
+        xyz.insert(xyz.end(), p.begin(), p.end());
+      dmls::PipelineParameters parameters = Parameters(threads);
+      parameters.Cocone.Manifold = true;
+      return dmls::SmoothPointCloud(xyz.data(), large.Points.size(), parameters).Surface.Triangles;
+    };
+    const auto manifoldOnOne = manifoldSurface(1);
+    const bool sameManifold = !manifoldOnOne.empty() && manifoldOnOne == manifoldSurface(2);
+    Check(
+      sameManifold, "bunny00 30K: manifold surface identical on 1 and 2 threads", sameManifold, 1);
     // Measured: 0.38 with 2 % uniform outliers.
     Check(m.Ratio <= 0.5, "bunny00 30K with outliers: RMS ratio", m.Ratio, 0.5);
   }
