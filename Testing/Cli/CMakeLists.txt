@@ -342,12 +342,17 @@ if (EXISTS "${_cli_bunny}")
   # manifold surface's greedy choice must not depend on the thread count.
   foreach (_threads IN ITEMS 1 2)
     delaunaymls_cli_test(bunny.manifold-threads-${_threads} ARGS "${_cli_bunny}" -o out.ply
-      --preliminary-surface manifold.vtp --manifold-surface --threads ${_threads} -q
-      DIR bunny-manifold-${_threads} SETUP cli_bunny_manifold_${_threads} EXISTS manifold.vtp)
+      --preliminary-surface manifold.vtp --manifold-surface --final-surface final.vtp
+      --threads ${_threads} -q
+      DIR bunny-manifold-${_threads} SETUP cli_bunny_manifold_${_threads}
+      EXISTS manifold.vtp final.vtp)
   endforeach ()
   delaunaymls_cli_assert(bunny.manifold-same-for-threads bunny-manifold-1
     "cli_bunny_manifold_1;cli_bunny_manifold_2" same-cells manifold.vtp
     ../bunny-manifold-2/manifold.vtp)
+  delaunaymls_cli_assert(bunny.final-surface-same-for-threads bunny-manifold-1
+    "cli_bunny_manifold_1;cli_bunny_manifold_2" same-cells final.vtp
+    ../bunny-manifold-2/final.vtp)
 else ()
   message(STATUS "DelaunayMLS: ${_cli_bunny} not found, the cli.bunny tests are left out")
 endif ()
