@@ -8,6 +8,7 @@
 #include "dmlsKernelMLS.h"
 #include "dmlsParallel.h"
 #include "dmlsPreparedCloud.h"
+#include "dmlsSelection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -363,8 +364,7 @@ std::vector<std::uint8_t> FindSparseLayer(const std::vector<Vec3>& samplePoints,
         {
           values.push_back(spacing[hit.second]);
         }
-        std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-        smooth[i] = values[values.size() / 2];
+        smooth[i] = Median(values);
       }
     },
     SubRange(progress, 0.0, 0.3));
@@ -389,9 +389,7 @@ std::vector<std::uint8_t> FindSparseLayer(const std::vector<Vec3>& samplePoints,
         {
           values.push_back(smooth[h]);
         }
-        const std::size_t at = values.size() / 10;
-        std::nth_element(values.begin(), values.begin() + at, values.end());
-        return smooth[i] > factor * values[at];
+        return smooth[i] > factor * NthSmallest(values, values.size() / 10);
       };
       for (std::size_t i = begin; i < end; ++i)
       {
@@ -648,10 +646,8 @@ void ThinOutSample(const std::vector<Vec3>& points,
   std::vector<double> limit(spacing.size(), std::numeric_limits<double>::infinity());
   if (parameters.SparseSampleFactor > 0.0 && parameters.SparseSampleNeighbors <= 0)
   {
-    std::vector<double> sorted = spacing;
-    std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-    std::fill(
-      limit.begin(), limit.end(), parameters.SparseSampleFactor * sorted[sorted.size() / 2]);
+    std::vector<double> values = spacing;
+    std::fill(limit.begin(), limit.end(), parameters.SparseSampleFactor * Median(values));
   }
   else if (parameters.SparseSampleFactor > 0.0)
   {
@@ -673,9 +669,7 @@ void ThinOutSample(const std::vector<Vec3>& points,
           {
             around.push_back(spacing[n.second]);
           }
-          const std::size_t at = around.size() / 10;
-          std::nth_element(around.begin(), around.begin() + at, around.end());
-          limit[i] = parameters.SparseSampleFactor * around[at];
+          limit[i] = parameters.SparseSampleFactor * NthSmallest(around, around.size() / 10);
         }
       },
       SubRange(progress, 0.03, 0.05));
@@ -751,9 +745,8 @@ void DropLongTriangles(std::vector<std::array<std::uint32_t, 3>>& candidates,
       Distance(samplePoints[tri[1]], samplePoints[tri[2]]),
       Distance(samplePoints[tri[2]], samplePoints[tri[0]]) });
   }
-  std::vector<double> sorted = longest;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double limit = parameters.MaximumEdgeFactor * sorted[sorted.size() / 2];
+  std::vector<double> values = longest;
+  const double limit = parameters.MaximumEdgeFactor * Median(values);
   std::vector<std::array<std::uint32_t, 3>> kept;
   for (std::size_t t = 0; t < candidates.size(); ++t)
   {
@@ -944,18 +937,13 @@ void DropSparsePieces(std::vector<std::array<std::uint32_t, 3>>& candidates,
       }
     }
   }
-  auto medianOf = [](std::vector<double>& values)
-  {
-    std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
-    return values[values.size() / 2];
-  };
-  const double reference = medianOf(edges[largestRoot]);
+  const double reference = Median(edges[largestRoot]);
   for (std::uint32_t v = 0; v < samplePoints.size(); ++v)
   {
     if (v != largestRoot && !edges[v].empty())
     {
       drop[v] = parameters.SparseComponentEdgeFactor <= 0.0 ||
-          medianOf(edges[v]) > parameters.SparseComponentEdgeFactor * reference
+          Median(edges[v]) > parameters.SparseComponentEdgeFactor * reference
         ? 1
         : 0;
     }
