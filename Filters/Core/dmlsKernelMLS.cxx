@@ -136,10 +136,7 @@ private:
   {
     return std::max(this->Result.SpreadRadius[v], this->Margin);
   }
-  bool HasNormal(std::uint32_t v) const
-  {
-    return Dot(this->Result.Normals[v], this->Result.Normals[v]) > 0.5;
-  }
+  bool HasNormal(std::uint32_t v) const { return IsFittedNormal(this->Result.Normals[v]); }
   void StoreFit(std::size_t k, const LocalFit& fit);
   /**
    * The first pass fits each spread as soon as it is gathered, while its
@@ -595,7 +592,7 @@ void DelaunayKernelRun::FitLaterPasses()
               moved.push_back(movedSoFar[j]);
               const Vec3& nj = previousNormals[j];
               heights.push_back(
-                Dot(nj, nj) < 0.5 ? -1.0 : std::abs(Dot(nj, current[i] - current[j])));
+                !IsFittedNormal(nj) ? -1.0 : std::abs(Dot(nj, current[i] - current[j])));
               farthest = std::max(farthest, heights.back());
             }
             // The tolerance is scale x the median movement. When at least the

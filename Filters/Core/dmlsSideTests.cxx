@@ -93,7 +93,7 @@ SideTests::SideTests(const SideTestInput& input,
 
 bool SideTests::HasNormal(std::uint32_t v) const
 {
-  return Dot(this->In.Normals[v], this->In.Normals[v]) > 0.5;
+  return IsFittedNormal(this->In.Normals[v]);
 }
 
 // Over the surface: outside the tangent planes of many surface vertices near

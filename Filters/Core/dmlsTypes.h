@@ -52,6 +52,11 @@ inline double Norm(const Vec3& a)
 {
   return std::sqrt(Dot(a, a));
 }
+/** Whether a normal was fitted: fits store unit normals, and zero where they fit nothing. */
+inline bool IsFittedNormal(const Vec3& n)
+{
+  return Dot(n, n) > 0.5;
+}
 
 /**
  * Progress callback: receives the fraction done in [0,1] of the current stage
