@@ -81,6 +81,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "thetaff", [](auto& q, double x) { q.Classifier.ThetaFF = x; } },
       { "thetaif", [](auto& q, double x) { q.Classifier.ThetaIF = x; } },
       { "sparse", [](auto& q, double x) { q.Classifier.TraverseSparseCells = x != 0; } },
+      { "leaveout", [](auto& q, double x) { q.Classifier.LeaveOutSparsePoints = x != 0; } },
       { "sparsefactor", [](auto& q, double x) { q.Classifier.OutlierSpacingFactor = x; } },
       { "side", [](auto& q, double x) { q.Side = static_cast<dmls::SampleSide>(x != 0); } },
       { "cocone", [](auto& q, double x) { q.Cocone.CoconeAngle = x; } },

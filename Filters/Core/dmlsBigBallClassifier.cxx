@@ -558,6 +558,42 @@ void CollectLabels(const CellBalls<Triangulation>& balls,
   result.Valid = true;
 }
 
+/** OutlierSpacingFactor times the median spacing: above it a point is sparse. */
+double SparseSpacing(const std::vector<double>& lambda, const ClassifierParameters& parameters)
+{
+  std::vector<double> spacings = lambda;
+  return parameters.OutlierSpacingFactor * Median(spacings);
+}
+
+/**
+ * Per point: whether LeaveOutSparsePoints leaves it out of the triangulation;
+ * empty when none is (the option off, or too many sparse points).
+ */
+std::vector<std::uint8_t> SparsePointsToLeaveOut(const std::vector<double>& lambda,
+  double sparseSpacing,
+  const ClassifierParameters& parameters,
+  std::size_t& count)
+{
+  count = 0;
+  if (!parameters.LeaveOutSparsePoints)
+  {
+    return {};
+  }
+  std::vector<std::uint8_t> leaveOut(lambda.size(), 0);
+  for (std::size_t i = 0; i < lambda.size(); ++i)
+  {
+    leaveOut[i] = lambda[i] > sparseSpacing ? 1 : 0;
+    count += leaveOut[i];
+  }
+  if (static_cast<double>(count) >
+    ClassifierParameters::MaximumLeftOutShare * static_cast<double>(lambda.size()))
+  {
+    count = 0;
+    return {};
+  }
+  return leaveOut;
+}
+
 /**
  * The steps after the neighbour spacing: Delaunay, balls, labels and the
  * per-point results, for either triangulation type (cgal::WithTriangulation).
@@ -571,13 +607,26 @@ void ClassifyCells(const std::vector<Vec3>& points,
   Triangulation& triangulation,
   Classification& result)
 {
-  cgal::Triangulate(points, triangulation, parameters.Threads, SubRange(progress, 0.15, 0.55));
+  // The spacing is known here unless it is being measured beside the insertion
+  // (then nothing is left out).
+  double sparseSpacing =
+    spacingAhead.valid() ? 0.0 : SparseSpacing(result.MeanNeighborDistance, parameters);
+  const std::vector<std::uint8_t> leaveOut = spacingAhead.valid()
+    ? std::vector<std::uint8_t>()
+    : SparsePointsToLeaveOut(
+        result.MeanNeighborDistance, sparseSpacing, parameters, result.LeftOutCount);
+  cgal::Triangulate(points,
+    triangulation,
+    parameters.Threads,
+    SubRange(progress, 0.15, 0.55),
+    leaveOut.empty() ? nullptr : &leaveOut);
   Report(progress, 0.55);
   result.DelaunaySeconds = lap();
   if (spacingAhead.valid())
   {
     result.MeanNeighborDistance = spacingAhead.get();
     result.SpacingSeconds = lap(); // the wait for it
+    sparseSpacing = SparseSpacing(result.MeanNeighborDistance, parameters);
   }
   if (triangulation.dimension() < 3)
   {
@@ -592,8 +641,6 @@ void ClassifyCells(const std::vector<Vec3>& points,
   Report(progress, 0.6);
 
   const std::vector<double>& lambda = result.MeanNeighborDistance;
-  std::vector<double> spacings = lambda;
-  const double sparseSpacing = parameters.OutlierSpacingFactor * Median(spacings);
   MeasureBalls(points, lambda, sparseSpacing, cellVertices, parameters, progress, balls);
   std::vector<std::array<std::uint32_t, 4>>().swap(cellVertices); // 16 bytes a cell
   result.BallsSeconds = lap();
@@ -641,10 +688,11 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   result.InsideDirection.assign(n, Vec3{ 0.0, 0.0, 0.0 });
   const bool spansSpace = n >= 5 && AffineDimension(points) >= 3;
   // One thread inserts the points below the parallel insertion's size; the
-  // spacing, not needed before the cells, takes another meanwhile.
+  // spacing, not needed before the cells, takes another meanwhile (unless the
+  // sparse points are to be left out: then the insertion needs it).
   std::future<std::vector<double>> spacingAhead;
-  if (spansSpace && !cgal::InsertsInParallel(n, parameters.Threads) &&
-    ResolveThreadCount(parameters.Threads) > 1)
+  if (spansSpace && !parameters.LeaveOutSparsePoints &&
+    !cgal::InsertsInParallel(n, parameters.Threads) && ResolveThreadCount(parameters.Threads) > 1)
   {
     spacingAhead = std::async(std::launch::async,
       [&points, &parameters]()

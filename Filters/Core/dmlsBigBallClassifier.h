@@ -56,6 +56,19 @@ struct ClassifierParameters
   bool TraverseSparseCells = true;
   double OutlierSpacingFactor = 3.0;
   /**
+   * Leave the sparse points (spacing above OutlierSpacingFactor x the median)
+   * out of the triangulation: they lie on no ball, so they are outliers unless
+   * the MLS stage keeps them near the surface. Scattered outliers cut the
+   * space on both sides of the surface into cells whose balls are not big and
+   * which the walk cannot cross deeply; without them the big balls span that
+   * space as in a clean cloud. Skipped (every point triangulated, and
+   * TraverseSparseCells as before) when more than MaximumLeftOutShare of the
+   * points are sparse: that is a sparser part of the scan, not scattered
+   * outliers. Measured in the README.
+   */
+  bool LeaveOutSparsePoints = true;
+  static constexpr double MaximumLeftOutShare = 0.1;
+  /**
    * Fill Classification::Balls. About 6.5 balls per point: when only the
    * labels are needed, off saves their memory (56 bytes each) and time.
    */
@@ -89,6 +102,8 @@ struct Classification
   std::vector<DelaunayBall> Balls;
   std::size_t SmallCount = 0, OuterCount = 0, InnerCount = 0, DegenerateCount = 0;
   std::size_t SeedCount = 0;
+  /** Sparse points left out of the triangulation (ClassifierParameters::LeaveOutSparsePoints). */
+  std::size_t LeftOutCount = 0;
   /** True when the points span 3D and the classification ran. */
   bool Valid = false;
   /** Wall time of the steps: neighbour spacing, Delaunay, balls, labels. */

@@ -26,7 +26,8 @@ template<typename Triangulation>
 void Triangulate(const std::vector<Vec3>& points,
   Triangulation& triangulation,
   int threads,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress,
+  const std::vector<std::uint8_t>* leaveOut)
 {
   std::vector<Point> cgalPoints;
   cgalPoints.reserve(points.size());
@@ -37,10 +38,14 @@ void Triangulate(const std::vector<Vec3>& points,
   // Insert along a spatial sort, one point at a time with the previous cell as
   // hint (what the range insert does), so that progress and abort can be
   // honoured inside the longest step of the method.
-  std::vector<std::size_t> order(points.size());
-  for (std::size_t i = 0; i < order.size(); ++i)
+  std::vector<std::size_t> order;
+  order.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
   {
-    order[i] = i;
+    if (!leaveOut || !(*leaveOut)[i])
+    {
+      order.push_back(i);
+    }
   }
   using Traits =
     CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::Pointer_property_map<Point>::const_type>;
@@ -227,7 +232,8 @@ bool RobustCircumcenter(const Point& a,
 template void Triangulate(const std::vector<Vec3>&,
   SequentialDelaunay&,
   int,
-  const ProgressCallback&);
+  const ProgressCallback&,
+  const std::vector<std::uint8_t>*);
 template std::vector<SequentialDelaunay::Cell_handle> NumberFiniteCells(SequentialDelaunay&,
   int,
   std::vector<std::array<std::uint32_t, 4>>*);
@@ -235,7 +241,8 @@ template std::vector<SequentialDelaunay::Cell_handle> NumberFiniteCells(Sequenti
 template void Triangulate(const std::vector<Vec3>&,
   ParallelDelaunay&,
   int,
-  const ProgressCallback&);
+  const ProgressCallback&,
+  const std::vector<std::uint8_t>*);
 template std::vector<ParallelDelaunay::Cell_handle> NumberFiniteCells(ParallelDelaunay&,
   int,
   std::vector<std::array<std::uint32_t, 4>>*);

@@ -92,13 +92,15 @@ void WithTriangulation(std::size_t count, int threads, Body&& body)
  * Triangulate `points` (vertex info = point index), in parallel when the
  * triangulation is a ParallelDelaunay, reporting progress in [0,1] every few
  * thousand insertions (after each sixteenth in parallel); throws AbortedError
- * when asked to stop.
+ * when asked to stop. Points whose entry in `leaveOut` is nonzero are not
+ * inserted (nullptr: every point is).
  */
 template<typename Triangulation>
 void Triangulate(const std::vector<Vec3>& points,
   Triangulation& triangulation,
   int threads,
-  const ProgressCallback& progress = {});
+  const ProgressCallback& progress = {},
+  const std::vector<std::uint8_t>* leaveOut = nullptr);
 
 /**
  * Number the finite cells in a canonical order (by sorted vertex ids) on up to

@@ -13,6 +13,9 @@ add_test(NAME core.thin_slab COMMAND TestCoreThinSlab)
 add_executable(TestCoreNoiseEstimate TestCoreNoiseEstimate.cxx)
 target_link_libraries(TestCoreNoiseEstimate PRIVATE DelaunayMLSCore)
 add_test(NAME core.noise_estimate COMMAND TestCoreNoiseEstimate)
+add_executable(TestCoreSparseOutliers TestCoreSparseOutliers.cxx)
+target_link_libraries(TestCoreSparseOutliers PRIVATE DelaunayMLSCore)
+add_test(NAME core.sparse_outliers COMMAND TestCoreSparseOutliers)
 
 # Tests of the VTK filters.
 foreach (_dmls_test TestFilters TestDegenerateInputs)

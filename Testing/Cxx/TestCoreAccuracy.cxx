@@ -305,9 +305,10 @@ int main(int argc, char* argv[])
 
     // A clustered group pushed 5-10 sigma off one region is a second sheet:
     // without the sparse-layer test it reaches the preliminary surface (ratio
-    // 0.79 / 0.79, 95 % / 99 % surviving); the test leaves it out (0.64 / 0.48,
-    // 54 % / 16 %, no true point lost). On its own the residual test at 1.1
-    // drops the group's thickest parts (0.76 / 0.75, 82 % / 82 %).
+    // 0.513 / 0.508, 15 % / 15 % surviving; 0.516 / 0.513 and 19 % / 14 % while
+    // the sparse points were triangulated); the test leaves it out (0.474 /
+    // 0.437, 9 % / 2 %, no true point lost). On its own the residual test at 1.1
+    // drops the group's thickest parts (0.503 / 0.501, 13 % / 13 %).
     // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.45 / 0.42,
     // clustered surviving 7 % / 2 %, true points lost 1.4 % / 0.7 %
     // (triceratops / bunny00).
@@ -324,7 +325,7 @@ int main(int argc, char* argv[])
       model + ": clustered surviving, sparse-layer test / without");
     CheckRelative(kept.Ratio,
       noLayer.Ratio,
-      0.9,
+      0.95,
       model + ": clustered, RMS ratio, sparse-layer test / without");
     Check(kept.TrueLost <= 0.005,
       model + ": clustered, sparse-layer test, true points lost",

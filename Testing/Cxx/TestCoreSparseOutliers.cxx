@@ -1,0 +1,176 @@
+// SPDX-FileCopyrightText: 2026 DelaunayMLS contributors
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Scattered outliers and the big balls (ClassifierParameters::LeaveOutSparsePoints).
+// A noisy unit sphere, alone and with 2 % uniform outliers in the enlarged box:
+// triangulated with the outliers, the space on both sides of the sphere falls
+// into small cells, the walk reaches few outer balls and the inside holds only
+// small inner ones; with the sparse points left out, the balls are those of the
+// clean sphere. The assertions are the measured levels with a margin.
+#include "dmlsBigBallClassifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr std::size_t SphereSamples = 20000;
+constexpr double Sigma = 0.005;
+
+int failures = 0;
+
+void Check(bool condition, const std::string& what, double value, double limit)
+{
+  std::printf(
+    "%-66s %10.4f (limit %.4f) %s\n", what.c_str(), value, limit, condition ? "ok" : "FAILED");
+  if (!condition)
+  {
+    ++failures;
+  }
+}
+
+std::vector<dmls::Vec3> NoisySphere(std::mt19937_64& random)
+{
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<dmls::Vec3> points;
+  while (points.size() < SphereSamples)
+  {
+    const dmls::Vec3 d{ gauss(random), gauss(random), gauss(random) };
+    const double length = dmls::Norm(d);
+    if (length > 1e-9)
+    {
+      points.push_back({ d[0] / length + Sigma * gauss(random),
+        d[1] / length + Sigma * gauss(random),
+        d[2] / length + Sigma * gauss(random) });
+    }
+  }
+  return points;
+}
+
+struct Balls
+{
+  std::size_t Outer = 0;
+  std::size_t InnerInside = 0; // inner balls centred inside the sphere
+  double LargestInnerInside = 0.0;
+  std::size_t LeftOut = 0;
+};
+
+Balls Classify(const std::vector<dmls::Vec3>& points, bool leaveOut, dmls::Classification* keep)
+{
+  dmls::ClassifierParameters parameters;
+  parameters.LeaveOutSparsePoints = leaveOut;
+  dmls::Classification result = dmls::ClassifyBigBalls(points, parameters);
+  Balls balls;
+  balls.LeftOut = result.LeftOutCount;
+  for (const dmls::DelaunayBall& ball : result.Balls)
+  {
+    const bool inside = dmls::Norm(ball.Center) < 1.0;
+    balls.Outer += ball.Label == dmls::BallLabel::Outer ? 1 : 0;
+    if (ball.Label == dmls::BallLabel::Inner && inside)
+    {
+      ++balls.InnerInside;
+      balls.LargestInnerInside = std::max(balls.LargestInnerInside, ball.Radius);
+    }
+  }
+  std::printf("%s, sparse points %s: outer balls %zu, inner balls inside %zu (largest radius "
+              "%.3f), %zu points left out\n",
+    points.size() > SphereSamples ? "with outliers" : "clean",
+    leaveOut ? "left out" : "triangulated",
+    balls.Outer,
+    balls.InnerInside,
+    balls.LargestInnerInside,
+    balls.LeftOut);
+  if (keep)
+  {
+    *keep = std::move(result);
+  }
+  return balls;
+}
+} // namespace
+
+int main()
+{
+  std::mt19937_64 random(7);
+  const std::vector<dmls::Vec3> sphere = NoisySphere(random);
+  std::vector<dmls::Vec3> withOutliers = sphere;
+  std::uniform_real_distribution<double> box(-1.1, 1.1);
+  const std::size_t outliers = SphereSamples / 50;
+  for (std::size_t i = 0; i < outliers; ++i)
+  {
+    withOutliers.push_back({ box(random), box(random), box(random) });
+  }
+
+  const Balls clean = Classify(sphere, true, nullptr);
+  dmls::Classification classification;
+  const Balls left = Classify(withOutliers, true, &classification);
+  const Balls triangulated = Classify(withOutliers, false, nullptr);
+
+  // Measured: outer balls 17,440 clean, 17,417 with the outliers left out,
+  // 3,798 with them triangulated; inner balls inside 35,910 / 34,697 /
+  // 22,734, the largest 0.98 / 0.94 / 0.34 (the sphere's radius is 1); 340
+  // of the 400 outliers left out, all of those farther than 0.1 from it.
+  Check(clean.LeftOut == 0, "clean sphere: no point is sparse", double(clean.LeftOut), 0.0);
+  Check(left.Outer >= 0.8 * clean.Outer,
+    "outliers left out: outer balls / the clean sphere's",
+    double(left.Outer) / double(clean.Outer),
+    0.8);
+  Check(left.InnerInside >= 0.9 * clean.InnerInside,
+    "outliers left out: inner balls inside / the clean sphere's",
+    double(left.InnerInside) / double(clean.InnerInside),
+    0.9);
+  Check(left.LargestInnerInside >= 0.8,
+    "outliers left out: the largest inner ball inside",
+    left.LargestInnerInside,
+    0.8);
+  std::printf(
+    "(triangulated: outer balls %.3f and inner balls inside %.3f of the clean sphere's)\n",
+    double(triangulated.Outer) / double(clean.Outer),
+    double(triangulated.InnerInside) / double(clean.InnerInside));
+
+  // Only outliers are left out, and most of those away from the sphere; they
+  // lie on no ball.
+  std::size_t sphereLeftOut = 0, farOutliers = 0, farLeftOut = 0, onABall = 0;
+  std::vector<std::uint8_t> touched(withOutliers.size(), 0);
+  for (const dmls::DelaunayBall& ball : classification.Balls)
+  {
+    for (std::uint32_t v : ball.Vertices)
+    {
+      touched[v] = 1;
+    }
+  }
+  const double spacingMedian = [&]()
+  {
+    std::vector<double> s(classification.MeanNeighborDistance);
+    std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+    return s[s.size() / 2];
+  }();
+  for (std::size_t i = 0; i < withOutliers.size(); ++i)
+  {
+    const bool sparse = classification.MeanNeighborDistance[i] > 3.0 * spacingMedian;
+    sphereLeftOut += i < SphereSamples && sparse ? 1 : 0;
+    onABall += sparse && touched[i] ? 1 : 0;
+    if (i >= SphereSamples && std::abs(dmls::Norm(withOutliers[i]) - 1.0) > 0.1)
+    {
+      ++farOutliers;
+      farLeftOut += sparse ? 1 : 0;
+    }
+  }
+  Check(left.LeftOut ==
+      std::count_if(classification.MeanNeighborDistance.begin(),
+        classification.MeanNeighborDistance.end(),
+        [&](double s) { return s > 3.0 * spacingMedian; }),
+    "the points left out are the sparse ones",
+    double(left.LeftOut),
+    double(left.LeftOut));
+  Check(sphereLeftOut == 0, "no sphere sample is left out", double(sphereLeftOut), 0.0);
+  Check(farLeftOut >= 0.9 * farOutliers,
+    "outliers farther than 0.1 from the sphere left out",
+    double(farLeftOut) / double(farOutliers),
+    0.9);
+  Check(onABall == 0, "a point left out lies on no ball", double(onABall), 0.0);
+  std::printf("%d check(s) failed\n", failures);
+  return failures == 0 ? 0 : 1;
+}
