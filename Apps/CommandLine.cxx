@@ -276,6 +276,16 @@ const std::vector<Group>& Groups()
             Require(x >= 1.0, o, v, ">= 1");
             f->SetOutlierSpacingFactor(x);
           } },
+        { "--triangulate-sparse-points",
+          nullptr,
+          nullptr,
+          "triangulate the sparse points too (by default they are left out of the Delaunay "
+          "triangulation unless more than a tenth of the points are sparse, so that scattered "
+          "outliers do not cut the space around the surface into small cells)",
+          "LeaveOutSparsePoints",
+          nullptr,
+          [](const std::string&, const std::string&, Filter* f, Settings&)
+          { f->LeaveOutSparsePointsOff(); } },
         { "--labeling",
           nullptr,
           "walk|confidence",

@@ -78,6 +78,17 @@ public:
 
   ///@{
   /**
+   * Leave the sparse points out of the triangulation (default on): they lie
+   * on no ball (label neither). Skipped when more than a tenth of the points
+   * are sparse (a sparser part of the scan rather than scattered outliers).
+   */
+  vtkSetMacro(LeaveOutSparsePoints, bool);
+  vtkGetMacro(LeaveOutSparsePoints, bool);
+  vtkBooleanMacro(LeaveOutSparsePoints, bool);
+  ///@}
+
+  ///@{
+  /**
    * How big balls are split into inner and outer: WALK (0, default, the paper)
    * marks outer the balls reached from outside through deep intersections;
    * CONFIDENCE (1) propagates in/out confidences across deep and shallow
@@ -115,6 +126,7 @@ protected:
   double ThetaIF = 5.0;
   bool TraverseSparseCells = true;
   double OutlierSpacingFactor = 3.0;
+  bool LeaveOutSparsePoints = true;
   int Labeling = 0;
   int NumberOfThreads = 0;
   vtkIdType NumberOfInnerBalls = 0;

@@ -104,6 +104,7 @@ dmls::ClassifierParameters ClassifierParametersOf(Filter& filter)
   parameters.ThetaIF = filter.GetThetaIF();
   parameters.TraverseSparseCells = filter.GetTraverseSparseCells();
   parameters.OutlierSpacingFactor = filter.GetOutlierSpacingFactor();
+  parameters.LeaveOutSparsePoints = filter.GetLeaveOutSparsePoints();
   parameters.Labeling = static_cast<dmls::LabelingMethod>(filter.GetLabeling() != 0);
   parameters.Threads = filter.GetNumberOfThreads();
   return parameters;

@@ -148,6 +148,7 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ThetaFF: " << this->ThetaFF << "\n";
   os << indent << "ThetaIF: " << this->ThetaIF << "\n";
   os << indent << "TraverseSparseCells: " << (this->TraverseSparseCells ? "On" : "Off") << "\n";
+  os << indent << "LeaveOutSparsePoints: " << (this->LeaveOutSparsePoints ? "On" : "Off") << "\n";
   os << indent << "OutlierSpacingFactor: " << this->OutlierSpacingFactor << "\n";
   os << indent << "Labeling: " << (this->Labeling == 0 ? "Walk" : "Confidence") << "\n";
   os << indent << "SparseSampleFactor: " << this->SparseSampleFactor << "\n";

@@ -165,6 +165,21 @@ public:
 
   ///@{
   /**
+   * Leave the sparse points out of the Delaunay triangulation (default on).
+   * They lie on no ball, so they are outliers unless they lie near the
+   * preliminary surface, where the MLS stage keeps and projects them. Without
+   * them the big balls span the space on both sides of the surface as in a
+   * clean cloud; with them, scattered outliers cut it into small cells. Skipped
+   * when more than a tenth of the points are sparse: that is a sparser part of
+   * the scan, not scattered outliers.
+   */
+  vtkSetMacro(LeaveOutSparsePoints, bool);
+  vtkGetMacro(LeaveOutSparsePoints, bool);
+  vtkBooleanMacro(LeaveOutSparsePoints, bool);
+  ///@}
+
+  ///@{
+  /**
    * How big balls are split into inner and outer: WALK (0, default, the paper)
    * marks outer the balls reached from outside through deep intersections;
    * CONFIDENCE (1) propagates in/out confidences across deep and shallow
@@ -520,8 +535,9 @@ public:
   /**
    * Threads for the per-point stages and (with TBB, from 600,000 points) the
    * Delaunay insertion; 0 (default) uses every core. Below 600,000 points the
-   * insertion runs on one thread while the neighbour spacing and the noise
-   * estimate run on a second. The result does not depend on it.
+   * insertion runs on one thread while the noise estimate runs on a second
+   * (and the neighbour spacing too when LeaveOutSparsePoints is off; on, the
+   * insertion needs it first). The result does not depend on it.
    */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
@@ -551,6 +567,7 @@ protected:
   double ThetaIF = 5.0;
   bool TraverseSparseCells = true;
   double OutlierSpacingFactor = 3.0;
+  bool LeaveOutSparsePoints = true;
   int Labeling = 0;
   int SampleSide = INNER_BALLS;
   double SparseSampleFactor = 3.0;

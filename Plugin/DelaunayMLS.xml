@@ -57,6 +57,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="1" max="100"/>
         <Documentation>A point is sparse when its mean neighbour distance exceeds this multiple of the median (default 3).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="LeaveOutSparsePoints" command="SetLeaveOutSparsePoints" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Leave the sparse points (scattered outliers) out of the Delaunay triangulation. They lie on no ball; near the surface the smoothing keeps and projects them, elsewhere they are outliers. Without them the big balls span the space on both sides of the surface as in a clean cloud. Skipped when more than a tenth of the points are sparse (a sparser part of the scan). Default on.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Labeling" command="SetLabeling" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum"><Entry value="0" text="Walk"/><Entry value="1" text="Confidence"/></EnumerationDomain>
         <Documentation>How big balls are split into inner and outer. Walk (default, the paper): outer balls are those reached from outside through deep intersections. Confidence: in/out confidences propagated across deep and shallow intersections and the two polar balls of each point; it removes most clustered outliers but loses thin parts whose inner balls are small.</Documentation>
@@ -203,13 +207,13 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Threads for the per-point stages and, from 600,000 points, the Delaunay insertion (0 = every core, default). Below 600,000 points the insertion runs on one thread while the neighbour spacing and the noise estimate run on a second. The result does not depend on it.</Documentation>
+        <Documentation>Threads for the per-point stages and, from 600,000 points, the Delaunay insertion (0 = every core, default). Below 600,000 points the insertion runs on one thread while the noise estimate runs on a second (and the neighbour spacing too when LeaveOutSparsePoints is off; on, the insertion needs it first). The result does not depend on it.</Documentation>
       </IntVectorProperty>
 
       <PropertyGroup label="Big Delaunay Balls">
         <Property name="Rho"/><Property name="KNeighbors"/><Property name="BigBallRule"/>
         <Property name="ThetaFF"/><Property name="ThetaIF"/><Property name="TraverseSparseCells"/>
-        <Property name="OutlierSpacingFactor"/><Property name="Labeling"/>
+        <Property name="OutlierSpacingFactor"/><Property name="LeaveOutSparsePoints"/><Property name="Labeling"/>
       </PropertyGroup>
       <PropertyGroup label="Preliminary Surface">
         <Property name="SampleSide"/><Property name="CoconeAngle"/><Property name="MaximumEdgeFactor"/>
@@ -280,6 +284,10 @@ threshold BallLabel = 2 to see the inner balls (the paper's Fig. 1).
         <DoubleRangeDomain name="range" min="1" max="100"/>
         <Documentation>Sparse point: mean neighbour distance above this multiple of the median (default 3).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="LeaveOutSparsePoints" command="SetLeaveOutSparsePoints" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Leave the sparse points (scattered outliers) out of the Delaunay triangulation. They lie on no ball; near the surface the smoothing keeps and projects them, elsewhere they are outliers. Without them the big balls span the space on both sides of the surface as in a clean cloud. Skipped when more than a tenth of the points are sparse (a sparser part of the scan). Default on.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Labeling" command="SetLabeling" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum"><Entry value="0" text="Walk"/><Entry value="1" text="Confidence"/></EnumerationDomain>
         <Documentation>How big balls are split into inner and outer. Walk (default, the paper): outer balls are those reached from outside through deep intersections. Confidence: in/out confidences propagated across deep and shallow intersections and the two polar balls of each point; it removes most clustered outliers but loses thin parts whose inner balls are small.</Documentation>

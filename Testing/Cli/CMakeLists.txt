@@ -82,7 +82,7 @@ delaunaymls_cli_test(help ARGS --help
   STDOUT_HAS "usage: delaunaymls INPUT -o OUTPUT" --output --outliers --surface
     --preliminary-surface --final-surface --balls --force --quiet --rho --k-neighbors
     --big-ball-rule --theta-ff --theta-if --no-traverse-sparse-cells --outlier-spacing-factor
-    --keep-outliers --sample-side --cocone-angle --maximum-edge-factor --spread --spread-center
+    --triangulate-sparse-points --keep-outliers --sample-side --cocone-angle --maximum-edge-factor --spread --spread-center
     --kernel --keep-rule --degree --passes --min-points-quadratic --min-points-plane
     --radius-clamp --residual-threshold --maximum-spread-size --threads --help --version
     "(default 1.5)" "(default inner)" "(default any)" "Exit status")
@@ -267,7 +267,7 @@ delaunaymls_cli_test(cloud.quiet ARGS "${_cli_data}/cloud_le.ply" -q -o out.vtk 
   THEN points-between out.vtk 300 408)
 delaunaymls_cli_test(cloud.parameters ARGS "${_cli_data}/cloud_le.ply" -o out.ply --rho 2
   --k-neighbors 8 --big-ball-rule any --theta-ff 12 --theta-if 6 --no-traverse-sparse-cells
-  --outlier-spacing-factor 4 --sample-side inner --cocone-angle 30 --maximum-edge-factor 5
+  --outlier-spacing-factor 4 --triangulate-sparse-points --sample-side inner --cocone-angle 30 --maximum-edge-factor 5
   --spread one-ring --spread-center surface-vertex --kernel gaussian --keep-rule any --degree 1
   --passes 3 --min-points-quadratic 8 --min-points-plane 4 --radius-clamp 3
   --residual-threshold 4 --maximum-spread-size 60 --threads 2 --balls balls.vtp --labeling confidence

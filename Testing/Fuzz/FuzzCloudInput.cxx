@@ -175,6 +175,7 @@ dmls::PipelineParameters MakeParameters(ByteReader& input, int& secondThreads)
   classifier.Labeling = (a & 1) ? dmls::LabelingMethod::Confidence : dmls::LabelingMethod::Walk;
   classifier.Rule = (b & 64) ? dmls::BigBallRule::AnyVertex : dmls::BigBallRule::AllVertices;
   classifier.TraverseSparseCells = (b & 128) == 0;
+  classifier.LeaveOutSparsePoints = (b & 4) == 0;
   static const double rhos[] = { 1.5, 0.75, 3.0, 6.0 };
   static const int neighbours[] = { 5, 1, 2, 12 };
   classifier.Rho = rhos[c & 3];

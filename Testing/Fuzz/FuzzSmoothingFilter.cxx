@@ -158,6 +158,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetKNeighbors(parameters.Classifier.KNeighbors);
   filter->SetBigBallRule(static_cast<int>(parameters.Classifier.Rule));
   filter->SetTraverseSparseCells(parameters.Classifier.TraverseSparseCells);
+  filter->SetLeaveOutSparsePoints(parameters.Classifier.LeaveOutSparsePoints);
   filter->SetSampleSide(static_cast<int>(parameters.Side));
   filter->SetMaximumEdgeFactor(parameters.Cocone.MaximumEdgeFactor);
   filter->SetSparseSampleFactor(parameters.Cocone.SparseSampleFactor);

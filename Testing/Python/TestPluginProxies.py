@@ -32,7 +32,7 @@ checker = dmls_testing.Checker("TestPluginProxies")
 NON_DEFAULTS = {
     "DelaunayMLSSmoothing": {
         "Rho": 1.7, "KNeighbors": 7, "BigBallRule": 1, "ThetaFF": 12.0, "ThetaIF": 6.0,
-        "TraverseSparseCells": 0, "OutlierSpacingFactor": 4.0, "SampleSide": 1, "CoconeAngle": 25.0,
+        "TraverseSparseCells": 0, "OutlierSpacingFactor": 4.0, "LeaveOutSparsePoints": 0, "SampleSide": 1, "CoconeAngle": 25.0,
         "MaximumEdgeFactor": 6.0, "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 1,
         "PolynomialDegree": 1, "NumberOfPasses": 3, "MinimumPointsQuadratic": 8, "MinimumPointsPlane": 4,
         "RadiusClamp": 4.0, "ResidualThreshold": 6.0, "SameSideTolerance": 2.0, "SheetGapRatio": 3.0, "SheetGapNoiseWidths": 1.5, "MaximumSpreadSize": 40, "SpreadSizeNoiseFactor": 10.0, "KeepNoiseWidths": 2.0, "MaximumMoveNoiseWidths": 6.0, "OverSurfaceVotes": 8, "LayerProbeVotes": 5, "MaximumResidualNoiseWidths": 2.0, "MinimumSpreadSize": 12, "RemoveFloatingPoints": 1, "DropOutliers": 0, "GenerateBalls": 1,
@@ -42,7 +42,7 @@ NON_DEFAULTS = {
     },
     "DelaunayMLSBigBallClassifier": {
         "Rho": 1.8, "KNeighbors": 6, "BigBallRule": 1, "ThetaFF": 14.0, "ThetaIF": 7.0,
-        "TraverseSparseCells": 0, "OutlierSpacingFactor": 5.0, "NumberOfThreads": 1, "Labeling": 1,
+        "TraverseSparseCells": 0, "OutlierSpacingFactor": 5.0, "LeaveOutSparsePoints": 0, "NumberOfThreads": 1, "Labeling": 1,
     },
     "DelaunayMLSPreliminarySurface": {
         "SampleSelection": 1, "SampleSide": 1, "CoconeAngle": 30.0, "MaximumEdgeFactor": 5.0,
