@@ -4,6 +4,7 @@
 // mesh), against a k-NN MLS with the same fitting code, and determinism
 // across thread counts. Tolerances are the measured levels plus a margin.
 #include "BenchmarkCases.h"
+#include "CoreTestChecks.h"
 
 #include "dmlsBigBallClassifier.h"
 #include "dmlsPipeline.h"
@@ -17,17 +18,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Check(bool condition, const std::string& what, double value, double limit)
-{
-  std::printf(
-    "%-60s %10.4f (limit %.4f) %s\n", what.c_str(), value, limit, condition ? "ok" : "FAILED");
-  if (!condition)
-  {
-    ++failures;
-  }
-}
+using coretest::Check;
 
 /** That `with` is at most `factor` times `without` (a change's gain, relative to its absence). */
 void CheckRelative(double with, double without, double factor, const std::string& what)
@@ -555,6 +546,5 @@ int main(int argc, char* argv[])
       0.93,
       "bunny00 20K sigma 0.25 %: thin-part p99, defaults / ratio split alone");
   }
-  std::printf("%d failed\n", failures);
-  return failures == 0 ? 0 : 1;
+  return coretest::Finish();
 }

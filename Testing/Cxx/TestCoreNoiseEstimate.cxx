@@ -9,6 +9,7 @@
 // may cost only a little accuracy (its gain is on thin parts and curvature:
 // core.accuracy and the benchmark). On a wavy plane whose waves a quadratic
 // over 128 points cannot follow, the local estimate must still read the noise.
+#include "CoreTestChecks.h"
 #include "dmlsKernelMLS.h"
 #include "dmlsPipeline.h"
 
@@ -21,21 +22,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Check(bool condition, const std::string& what, double value, double low, double high)
-{
-  std::printf("%-58s %9.4f (in [%.4f, %.4f]) %s\n",
-    what.c_str(),
-    value,
-    low,
-    high,
-    condition ? "ok" : "FAILED");
-  if (!condition)
-  {
-    ++failures;
-  }
-}
+using coretest::Check;
 
 std::vector<double> NoisySphere(std::size_t count, double sigma, unsigned seed)
 {
@@ -157,5 +144,5 @@ int main()
       0.7,
       1.15);
   }
-  return failures == 0 ? 0 : 1;
+  return coretest::Finish();
 }

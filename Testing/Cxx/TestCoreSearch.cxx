@@ -4,6 +4,7 @@
 // force: kd-tree range and k-nearest queries, the kd-tree's parallel build,
 // the selections (the nearest of a range query's hits, a rank), the parallel sort, the Z-order
 // numbering of the prepared cloud, and the parallel Delaunay insertion against the sequential one.
+#include "CoreTestChecks.h"
 #include "dmlsDelaunay.h"
 #include "dmlsKdTree.h"
 #include "dmlsParallel.h"
@@ -23,16 +24,7 @@
 
 namespace
 {
-int failures = 0;
-
-void Expect(bool condition, const std::string& what)
-{
-  std::printf("%-70s %s\n", what.c_str(), condition ? "ok" : "FAILED");
-  if (!condition)
-  {
-    ++failures;
-  }
-}
+using coretest::Expect;
 
 std::vector<dmls::Vec3> RandomPoints(std::size_t n, std::mt19937_64& random)
 {
@@ -362,5 +354,5 @@ int main()
   TestParallelSort(random);
   TestZOrder(random);
   TestTriangulations(random);
-  return failures == 0 ? 0 : 1;
+  return coretest::Finish();
 }

@@ -7,6 +7,7 @@
 // against the paper's (SheetGapRatio 0, SameSideTolerance 0).
 // The assertions are the measured levels with a margin; the slab is also where
 // the thin-part target is not met yet (see the numbers printed).
+#include "CoreTestChecks.h"
 #include "dmlsPipeline.h"
 
 #include <algorithm>
@@ -21,17 +22,7 @@ namespace
 {
 constexpr double Thickness = 0.03;
 
-int failures = 0;
-
-void Check(bool condition, const std::string& what, double value, double limit)
-{
-  std::printf(
-    "%-62s %9.5f (limit %.5f) %s\n", what.c_str(), value, limit, condition ? "ok" : "FAILED");
-  if (!condition)
-  {
-    ++failures;
-  }
-}
+using coretest::Check;
 
 /** Distance to the surface of the box [0,1] x [0,1] x [0,Thickness]. */
 double DistanceToSlab(const dmls::Vec3& p)
@@ -157,5 +148,5 @@ int main()
         defaults <= 0.75 * inputRms, tag + "defaults RMS / input RMS", defaults / inputRms, 0.75);
     }
   }
-  return failures == 0 ? 0 : 1;
+  return coretest::Finish();
 }
