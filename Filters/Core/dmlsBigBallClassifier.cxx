@@ -15,6 +15,7 @@
 #include <future>
 #include <queue>
 #include <sstream>
+#include <string>
 
 namespace dmls
 {
@@ -630,8 +631,11 @@ void ClassifyCells(const std::vector<Vec3>& points,
   }
   if (triangulation.dimension() < 3)
   {
-    result.Warnings.push_back(
-      "the Delaunay triangulation is not 3-dimensional: no balls were classified");
+    result.Warnings.push_back("the Delaunay triangulation is not 3-dimensional" +
+      (result.LeftOutCount > 0
+          ? " once the sparse points (" + std::to_string(result.LeftOutCount) + ") are left out"
+          : std::string()) +
+      ": no balls were classified");
     return;
   }
   std::vector<std::array<std::uint32_t, 4>> cellVertices;

@@ -6,6 +6,7 @@
 // into small cells, the walk reaches few outer balls and the inside holds only
 // small inner ones; with the sparse points left out, the balls are those of the
 // clean sphere. The assertions are the measured levels with a margin.
+#include "CoreTestChecks.h"
 #include "dmlsBigBallClassifier.h"
 
 #include <algorithm>
@@ -20,17 +21,7 @@ namespace
 constexpr std::size_t SphereSamples = 20000;
 constexpr double Sigma = 0.005;
 
-int failures = 0;
-
-void Check(bool condition, const std::string& what, double value, double limit)
-{
-  std::printf(
-    "%-66s %10.4f (limit %.4f) %s\n", what.c_str(), value, limit, condition ? "ok" : "FAILED");
-  if (!condition)
-  {
-    ++failures;
-  }
-}
+using coretest::Check;
 
 std::vector<dmls::Vec3> NoisySphere(std::mt19937_64& random)
 {
@@ -171,6 +162,26 @@ int main()
     double(farLeftOut) / double(farOutliers),
     0.9);
   Check(onABall == 0, "a point left out lies on no ball", double(onABall), 0.0);
-  std::printf("%d check(s) failed\n", failures);
-  return failures == 0 ? 0 : 1;
+
+  // A plane and one point far above it: without that point the rest is flat,
+  // which the warning says, and nothing is classified.
+  std::vector<dmls::Vec3> plane;
+  for (int i = 0; i < 10; ++i)
+  {
+    for (int j = 0; j < 10; ++j)
+    {
+      plane.push_back({ 0.1 * i, 0.1 * j, 0.0 });
+    }
+  }
+  plane.push_back({ 0.5, 0.5, 3.0 });
+  const dmls::Classification flat = dmls::ClassifyBigBalls(plane, dmls::ClassifierParameters());
+  const bool warned = std::any_of(flat.Warnings.begin(),
+    flat.Warnings.end(),
+    [](const std::string& w)
+    { return w.find("once the sparse points (1) are left out") != w.npos; });
+  std::printf("plane + one point above: %s\n",
+    flat.Warnings.empty() ? "no warning" : flat.Warnings[0].c_str());
+  coretest::Expect(!flat.Valid && flat.LeftOutCount == 1 && warned,
+    "plane + one point above: left out, flat rest reported, nothing classified");
+  return coretest::Finish();
 }
