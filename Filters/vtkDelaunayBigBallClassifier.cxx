@@ -34,6 +34,7 @@ int vtkDelaunayBigBallClassifier::RequestData(vtkInformation*,
   vtkPolyData* points = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* balls = vtkPolyData::GetData(outputVector, 1);
   this->NumberOfInnerBalls = this->NumberOfOuterBalls = this->NumberOfSmallBalls = 0;
+  this->NumberOfPointsLeftOut = 0;
   if (!input || input->GetNumberOfPoints() == 0)
   {
     vtkWarningMacro("empty input: nothing to classify");
@@ -53,6 +54,7 @@ int vtkDelaunayBigBallClassifier::RequestData(vtkInformation*,
     this->NumberOfInnerBalls = static_cast<vtkIdType>(result.InnerCount);
     this->NumberOfOuterBalls = static_cast<vtkIdType>(result.OuterCount);
     this->NumberOfSmallBalls = static_cast<vtkIdType>(result.SmallCount);
+    this->NumberOfPointsLeftOut = static_cast<vtkIdType>(result.LeftOutCount);
   }
   catch (const dmls::InvalidParameterError& error)
   {
@@ -86,4 +88,5 @@ void vtkDelaunayBigBallClassifier::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfInnerBalls: " << this->NumberOfInnerBalls << "\n";
   os << indent << "NumberOfOuterBalls: " << this->NumberOfOuterBalls << "\n";
   os << indent << "NumberOfSmallBalls: " << this->NumberOfSmallBalls << "\n";
+  os << indent << "NumberOfPointsLeftOut: " << this->NumberOfPointsLeftOut << "\n";
 }

@@ -110,6 +110,8 @@ public:
   vtkGetMacro(NumberOfInnerBalls, vtkIdType);
   vtkGetMacro(NumberOfOuterBalls, vtkIdType);
   vtkGetMacro(NumberOfSmallBalls, vtkIdType);
+  /** Sparse points left out of the triangulation (LeaveOutSparsePoints). */
+  vtkGetMacro(NumberOfPointsLeftOut, vtkIdType);
   ///@}
 
 protected:
@@ -132,6 +134,7 @@ protected:
   vtkIdType NumberOfInnerBalls = 0;
   vtkIdType NumberOfOuterBalls = 0;
   vtkIdType NumberOfSmallBalls = 0;
+  vtkIdType NumberOfPointsLeftOut = 0;
 
 private:
   vtkDelaunayBigBallClassifier(const vtkDelaunayBigBallClassifier&) = delete;

@@ -388,6 +388,22 @@ int main()
   Check(classifier->GetOutput(1)->GetPointData()->GetArray("BallLabel") != nullptr &&
       classifier->GetNumberOfInnerBalls() > 0,
     "the classifier outputs labelled balls, some inner");
+  // The outliers three times sparser than the median are left out of the
+  // triangulation; triangulated, they cut the space around the sphere into
+  // cells the walk cannot cross, and fewer balls are outer.
+  vtkNew<vtkDelaunayBigBallClassifier> triangulateAll;
+  triangulateAll->SetInputData(cloud);
+  triangulateAll->LeaveOutSparsePointsOff();
+  triangulateAll->Update();
+  std::printf("points left out: %lld of 160 outliers; outer balls %lld (%lld with every point)\n",
+    static_cast<long long>(classifier->GetNumberOfPointsLeftOut()),
+    static_cast<long long>(classifier->GetNumberOfOuterBalls()),
+    static_cast<long long>(triangulateAll->GetNumberOfOuterBalls()));
+  Check(classifier->GetNumberOfPointsLeftOut() >= 100 &&
+      classifier->GetNumberOfPointsLeftOut() <= 160 &&
+      triangulateAll->GetNumberOfPointsLeftOut() == 0 &&
+      classifier->GetNumberOfOuterBalls() > 2 * triangulateAll->GetNumberOfOuterBalls(),
+    "the classifier leaves most outliers out of the triangulation, and finds more outer balls");
 
   // Invalid parameters are errors, not clamps.
   vtkNew<vtkDelaunayMLSSmoothing> invalid;
