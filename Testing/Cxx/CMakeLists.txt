@@ -3,7 +3,13 @@
 # Tests of the algorithm layer alone (no VTK).
 add_executable(TestCoreAccuracy TestCoreAccuracy.cxx)
 target_link_libraries(TestCoreAccuracy PRIVATE DelaunayMLSBenchmarkCases)
-add_test(NAME core.accuracy COMMAND TestCoreAccuracy "${DELAUNAYMLS_TEST_DATA}/meshes")
+# In four parts that run side by side. Under the sanitizers a part takes 15-20
+# times its 15-50 s, hence a timeout of its own above the runs' 900 s.
+foreach (_part inward triceratops bunny00 larger)
+  add_test(NAME core.accuracy.${_part}
+    COMMAND TestCoreAccuracy "${DELAUNAYMLS_TEST_DATA}/meshes" ${_part})
+  set_tests_properties(core.accuracy.${_part} PROPERTIES TIMEOUT 1800)
+endforeach ()
 add_executable(TestCoreSearch TestCoreSearch.cxx)
 target_link_libraries(TestCoreSearch PRIVATE DelaunayMLSCore)
 add_test(NAME core.search COMMAND TestCoreSearch)

@@ -210,16 +210,10 @@ double ThinP99(const dmlsbench::GroundTruth& truth,
   std::nth_element(inThin.begin(), inThin.begin() + at, inThin.end());
   return inThin[at];
 }
-} // namespace
 
-int main(int argc, char* argv[])
+/** The side labelling with outliers in open space (elephant and armadillo, 15K). */
+void CheckInwardNormals(const std::string& folder)
 {
-  if (argc < 2)
-  {
-    std::fprintf(stderr, "usage: TestCoreAccuracy MESHDIR\n");
-    return 2;
-  }
-  const std::string folder = argv[1];
   // Outliers in open space, each taken for a sample with two sides, once
   // turned the side labelling inside out. Measured (15K, 2 % uniform outliers),
   // share of the normals pointing inward at sigma 0.25 % / 1 %: elephant
@@ -239,154 +233,156 @@ int main(int argc, char* argv[])
         limit);
     }
   }
-  for (const std::string model : { "triceratops", "bunny00" })
-  {
-    const dmlsbench::GroundTruth truth(folder + "/" + model + ".off");
-    dmlsbench::CaseSpec spec = Spec(15000, 0.005, 3);
-    const dmlsbench::NoisyCase clean = truth.Make(spec);
-    const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, clean);
-    // Measured at 15K points: 0.452 / 0.426 (triceratops / bunny00; 0.49-0.50 before ball
-    // spreads had a floor of 20 points); k-NN MLS at its best k (40): 0.425 / 0.43.
-    Check(m.Ratio <= 0.5, model + ": noise only, RMS ratio", m.Ratio, 0.5);
-    Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
-    // Measured: 3.1 % (triceratops), 1.2 % (bunny00) of the normals point inward.
-    Check(m.Inward <= 0.045, model + ": noise only, normals pointing inward", m.Inward, 0.045);
-    double bestKnn = 1e9;
-    for (int k : { 10, 20, 40 })
-      bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
-    // Measured: 1.06x and 0.99x of the best k-NN MLS.
-    Check(m.Ratio < 1.15 * bestKnn,
-      model + ": ratio within 1.15x of the best k-NN MLS (k=10,20,40)",
-      m.Ratio,
-      1.15 * bestKnn);
-    Check(sameForThreads, model + ": 1 and 2 threads give identical output", sameForThreads, 1);
+}
 
-    // Orientation where the noisy band is thicker than the spacing (sigma = 1 %).
-    // Measured: 8.2 % and 3.5 % inward (per-point inside directions alone: 19 % and 35 %).
-    spec.NoiseFraction = 0.01;
-    const Measure rough = RunDelaunayMLS(truth, truth.Make(spec), Parameters(0));
-    Check(rough.Inward <= 0.12, model + ": sigma 1 %, normals pointing inward", rough.Inward, 0.12);
-    spec.NoiseFraction = 0.005;
+/** The defaults, and what each outlier test brings, on one model (15K). */
+void CheckModel(const std::string& folder, const std::string& model)
+{
+  const dmlsbench::GroundTruth truth(folder + "/" + model + ".off");
+  dmlsbench::CaseSpec spec = Spec(15000, 0.005, 3);
+  const dmlsbench::NoisyCase clean = truth.Make(spec);
+  const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, clean);
+  // Measured at 15K points: 0.452 / 0.426 (triceratops / bunny00; 0.49-0.50 before ball
+  // spreads had a floor of 20 points); k-NN MLS at its best k (40): 0.425 / 0.43.
+  Check(m.Ratio <= 0.5, model + ": noise only, RMS ratio", m.Ratio, 0.5);
+  Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
+  // Measured: 3.1 % (triceratops), 1.2 % (bunny00) of the normals point inward.
+  Check(m.Inward <= 0.045, model + ": noise only, normals pointing inward", m.Inward, 0.045);
+  double bestKnn = 1e9;
+  for (int k : { 10, 20, 40 })
+    bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
+  // Measured: 1.06x and 0.99x of the best k-NN MLS.
+  Check(m.Ratio < 1.15 * bestKnn,
+    model + ": ratio within 1.15x of the best k-NN MLS (k=10,20,40)",
+    m.Ratio,
+    1.15 * bestKnn);
+  Check(sameForThreads, model + ": 1 and 2 threads give identical output", sameForThreads, 1);
 
-    spec.UniformOutliers = 0.02;
-    const dmlsbench::NoisyCase outliers = truth.Make(spec);
-    const Measure o = RunDelaunayMLS(truth, outliers, Parameters(0));
-    // Measured (15K points): ratio 0.44 / 0.42, 19 % / 17 % of uniform outliers survive
-    // (most projected onto the surface; 25 % / 23 % without the move test), no true
-    // point lost.
-    Check(o.Ratio <= 0.58, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.58);
-    Check(o.UniformSurviving <= 0.4,
-      model + ": 2 % uniform outliers, surviving",
-      o.UniformSurviving,
-      0.4);
-    Check(
-      o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
-    // Measured: 3.7 % / 0.7 % (4.3 % / 1.2 % before the polar pairs skipped outliers).
-    Check(o.Inward <= 0.05, model + ": 2 % uniform outliers, normals inward", o.Inward, 0.05);
-    // The same without the move test: the outliers it drops lie past 4 noise
-    // widths of the fitted surface, where samples do not.
-    const Measure u =
-      RunDelaunayMLS(truth, outliers, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
-    PrintComparison(model + ": uniform outliers, move test", o, u);
-    // Measured: 0.73x / 0.74x (triceratops / bunny00).
-    CheckRelative(o.UniformSurviving,
-      u.UniformSurviving,
-      0.88,
-      model + ": uniform surviving, move test / without");
+  // Orientation where the noisy band is thicker than the spacing (sigma = 1 %).
+  // Measured: 8.2 % and 3.5 % inward (per-point inside directions alone: 19 % and 35 %).
+  spec.NoiseFraction = 0.01;
+  const Measure rough = RunDelaunayMLS(truth, truth.Make(spec), Parameters(0));
+  Check(rough.Inward <= 0.12, model + ": sigma 1 %, normals pointing inward", rough.Inward, 0.12);
+  spec.NoiseFraction = 0.005;
 
-    // A clustered group pushed 5-10 sigma off one region is a second sheet:
-    // without the sparse-layer test it reaches the preliminary surface (ratio
-    // 0.513 / 0.508, 15 % / 15 % surviving; 0.516 / 0.513 and 19 % / 14 % while
-    // the sparse points were triangulated); the test leaves it out (0.474 /
-    // 0.437, 9 % / 2 %, no true point lost). On its own the residual test at 1.1
-    // drops the group's thickest parts (0.503 / 0.501, 13 % / 13 %).
-    // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.45 / 0.42,
-    // clustered surviving 7 % / 2 %, true points lost 1.4 % / 0.7 %
-    // (triceratops / bunny00).
-    spec.ClusteredOutliers = 0.01;
-    const dmlsbench::NoisyCase clustered = truth.Make(spec);
-    const Measure kept = RunDelaunayMLS(truth, clustered, Parameters(0));
-    const auto [f, floatingSameForThreads] = RunOnOneAndTwoThreads(truth, clustered, true);
-    const Measure noLayer =
-      RunDelaunayMLS(truth, clustered, WithCocone(&dmls::CoconeParameters::SparseLayerFactor, 0.0));
-    PrintComparison(model + ": clustered outliers, sparse-layer test", kept, noLayer);
-    CheckRelative(kept.ClusteredSurviving,
-      noLayer.ClusteredSurviving,
-      0.7,
-      model + ": clustered surviving, sparse-layer test / without");
-    CheckRelative(kept.Ratio,
-      noLayer.Ratio,
-      0.95,
-      model + ": clustered, RMS ratio, sparse-layer test / without");
-    Check(kept.TrueLost <= 0.005,
-      model + ": clustered, sparse-layer test, true points lost",
-      kept.TrueLost,
-      0.005);
-    // The move test's second half, the height over the tangent planes of the
-    // three nearest surface vertices, drops the group's points that fit a
-    // sheet of their own and hardly move.
-    const Measure unmoved =
-      RunDelaunayMLS(truth, clustered, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
-    PrintComparison(model + ": clustered outliers, move test", kept, unmoved);
-    // Measured: 0.12x / 0.08x (triceratops / bunny00; at 0 the over-surface
-    // test, which shares the limit, is off too); the move of a point's own fit
-    // alone left 0.98x / 0.86x.
-    CheckRelative(kept.ClusteredSurviving,
-      unmoved.ClusteredSurviving,
-      0.95,
-      model + ": clustered surviving, move test / without");
-    dmls::PipelineParameters residualAlone =
-      WithMls(&dmls::MlsParameters::MaximumResidualNoiseWidths, 1.1);
-    residualAlone.Cocone.SparseLayerFactor = 0.0;
-    const Measure r = RunDelaunayMLS(truth, clustered, residualAlone);
-    PrintComparison(
-      model + ": clustered outliers, residual test at 1.1 (no sparse-layer test)", r, noLayer);
-    // Measured: 0.87x / 0.83x (triceratops / bunny00).
-    CheckRelative(r.ClusteredSurviving,
-      noLayer.ClusteredSurviving,
-      0.93,
-      model + ": clustered surviving, residual test / without");
-    Check(r.TrueLost <= 0.005,
-      model + ": clustered, residual test, true points lost",
-      r.TrueLost,
-      0.005);
-    // The over-surface test drops the group's points that its own surface
-    // vertices shelter from the move test: those vertices are few, the true
-    // ones under the group many, and these see it outside their planes.
-    dmls::PipelineParameters noOverSurface = Parameters(0);
-    noOverSurface.Mls.OverSurfaceVotes = 0;
-    const Measure under = RunDelaunayMLS(truth, clustered, noOverSurface);
-    PrintComparison(model + ": clustered outliers, over-surface test", kept, under);
-    // Measured (15K): clustered surviving 8.0 % / 2.7 % against 24 % / 22 %
-    // without (0.33x / 0.12x; 45 % / 32 % without, 0.18x / 0.10x, before the
-    // layer probe looked along the surface vertices' normals too, which now
-    // takes part of what this test takes; 0.26x / 0.29x with the smoothed
-    // heights alone, 4 local noise widths and 5 votes), ratio 0.458 / 0.439
-    // against 0.521 / 0.525, no true point lost (triceratops / bunny00).
-    CheckRelative(kept.ClusteredSurviving,
-      under.ClusteredSurviving,
-      0.45,
-      model + ": clustered surviving, over-surface test / without");
-    CheckRelative(
-      kept.Ratio, under.Ratio, 0.95, model + ": clustered, RMS ratio, over-surface / without");
-    // Measured (15K): ratio 0.417 / 0.417 against the defaults' 0.459 / 0.426.
-    Check(f.Ratio <= kept.Ratio,
-      model + ": clustered, RemoveFloatingPoints ratio <= the defaults'",
-      f.Ratio,
-      kept.Ratio);
-    Check(f.ClusteredSurviving <= 0.45,
-      model + ": clustered, RemoveFloatingPoints clustered surviving",
-      f.ClusteredSurviving,
-      0.45);
-    Check(f.TrueLost <= 0.02,
-      model + ": clustered, RemoveFloatingPoints true points lost",
-      f.TrueLost,
-      0.02);
-    Check(floatingSameForThreads,
-      model + ": RemoveFloatingPoints, 1 and 2 threads identical",
-      floatingSameForThreads,
-      1);
-  }
+  spec.UniformOutliers = 0.02;
+  const dmlsbench::NoisyCase outliers = truth.Make(spec);
+  const Measure o = RunDelaunayMLS(truth, outliers, Parameters(0));
+  // Measured (15K points): ratio 0.44 / 0.42, 19 % / 17 % of uniform outliers survive
+  // (most projected onto the surface; 25 % / 23 % without the move test), no true
+  // point lost.
+  Check(o.Ratio <= 0.58, model + ": 2 % uniform outliers, RMS ratio", o.Ratio, 0.58);
+  Check(o.UniformSurviving <= 0.4,
+    model + ": 2 % uniform outliers, surviving",
+    o.UniformSurviving,
+    0.4);
+  Check(o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
+  // Measured: 3.7 % / 0.7 % (4.3 % / 1.2 % before the polar pairs skipped outliers).
+  Check(o.Inward <= 0.05, model + ": 2 % uniform outliers, normals inward", o.Inward, 0.05);
+  // The same without the move test: the outliers it drops lie past 4 noise
+  // widths of the fitted surface, where samples do not.
+  const Measure u =
+    RunDelaunayMLS(truth, outliers, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
+  PrintComparison(model + ": uniform outliers, move test", o, u);
+  // Measured: 0.73x / 0.74x (triceratops / bunny00).
+  CheckRelative(o.UniformSurviving,
+    u.UniformSurviving,
+    0.88,
+    model + ": uniform surviving, move test / without");
+
+  // A clustered group pushed 5-10 sigma off one region is a second sheet:
+  // without the sparse-layer test it reaches the preliminary surface (ratio
+  // 0.513 / 0.508, 15 % / 15 % surviving; 0.516 / 0.513 and 19 % / 14 % while
+  // the sparse points were triangulated); the test leaves it out (0.474 /
+  // 0.437, 9 % / 2 %, no true point lost). On its own the residual test at 1.1
+  // drops the group's thickest parts (0.503 / 0.501, 13 % / 13 %).
+  // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.45 / 0.42,
+  // clustered surviving 7 % / 2 %, true points lost 1.4 % / 0.7 %
+  // (triceratops / bunny00).
+  spec.ClusteredOutliers = 0.01;
+  const dmlsbench::NoisyCase clustered = truth.Make(spec);
+  const Measure kept = RunDelaunayMLS(truth, clustered, Parameters(0));
+  const auto [f, floatingSameForThreads] = RunOnOneAndTwoThreads(truth, clustered, true);
+  const Measure noLayer =
+    RunDelaunayMLS(truth, clustered, WithCocone(&dmls::CoconeParameters::SparseLayerFactor, 0.0));
+  PrintComparison(model + ": clustered outliers, sparse-layer test", kept, noLayer);
+  CheckRelative(kept.ClusteredSurviving,
+    noLayer.ClusteredSurviving,
+    0.7,
+    model + ": clustered surviving, sparse-layer test / without");
+  CheckRelative(
+    kept.Ratio, noLayer.Ratio, 0.95, model + ": clustered, RMS ratio, sparse-layer test / without");
+  Check(kept.TrueLost <= 0.005,
+    model + ": clustered, sparse-layer test, true points lost",
+    kept.TrueLost,
+    0.005);
+  // The move test's second half, the height over the tangent planes of the
+  // three nearest surface vertices, drops the group's points that fit a
+  // sheet of their own and hardly move.
+  const Measure unmoved =
+    RunDelaunayMLS(truth, clustered, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
+  PrintComparison(model + ": clustered outliers, move test", kept, unmoved);
+  // Measured: 0.12x / 0.08x (triceratops / bunny00; at 0 the over-surface
+  // test, which shares the limit, is off too); the move of a point's own fit
+  // alone left 0.98x / 0.86x.
+  CheckRelative(kept.ClusteredSurviving,
+    unmoved.ClusteredSurviving,
+    0.95,
+    model + ": clustered surviving, move test / without");
+  dmls::PipelineParameters residualAlone =
+    WithMls(&dmls::MlsParameters::MaximumResidualNoiseWidths, 1.1);
+  residualAlone.Cocone.SparseLayerFactor = 0.0;
+  const Measure r = RunDelaunayMLS(truth, clustered, residualAlone);
+  PrintComparison(
+    model + ": clustered outliers, residual test at 1.1 (no sparse-layer test)", r, noLayer);
+  // Measured: 0.87x / 0.83x (triceratops / bunny00).
+  CheckRelative(r.ClusteredSurviving,
+    noLayer.ClusteredSurviving,
+    0.93,
+    model + ": clustered surviving, residual test / without");
+  Check(
+    r.TrueLost <= 0.005, model + ": clustered, residual test, true points lost", r.TrueLost, 0.005);
+  // The over-surface test drops the group's points that its own surface
+  // vertices shelter from the move test: those vertices are few, the true
+  // ones under the group many, and these see it outside their planes.
+  dmls::PipelineParameters noOverSurface = Parameters(0);
+  noOverSurface.Mls.OverSurfaceVotes = 0;
+  const Measure under = RunDelaunayMLS(truth, clustered, noOverSurface);
+  PrintComparison(model + ": clustered outliers, over-surface test", kept, under);
+  // Measured (15K): clustered surviving 8.0 % / 2.7 % against 24 % / 22 %
+  // without (0.33x / 0.12x; 45 % / 32 % without, 0.18x / 0.10x, before the
+  // layer probe looked along the surface vertices' normals too, which now
+  // takes part of what this test takes; 0.26x / 0.29x with the smoothed
+  // heights alone, 4 local noise widths and 5 votes), ratio 0.458 / 0.439
+  // against 0.521 / 0.525, no true point lost (triceratops / bunny00).
+  CheckRelative(kept.ClusteredSurviving,
+    under.ClusteredSurviving,
+    0.45,
+    model + ": clustered surviving, over-surface test / without");
+  CheckRelative(
+    kept.Ratio, under.Ratio, 0.95, model + ": clustered, RMS ratio, over-surface / without");
+  // Measured (15K): ratio 0.417 / 0.417 against the defaults' 0.459 / 0.426.
+  Check(f.Ratio <= kept.Ratio,
+    model + ": clustered, RemoveFloatingPoints ratio <= the defaults'",
+    f.Ratio,
+    kept.Ratio);
+  Check(f.ClusteredSurviving <= 0.45,
+    model + ": clustered, RemoveFloatingPoints clustered surviving",
+    f.ClusteredSurviving,
+    0.45);
+  Check(f.TrueLost <= 0.02,
+    model + ": clustered, RemoveFloatingPoints true points lost",
+    f.TrueLost,
+    0.02);
+  Check(floatingSameForThreads,
+    model + ": RemoveFloatingPoints, 1 and 2 threads identical",
+    floatingSameForThreads,
+    1);
+}
+
+/** Larger clouds and single cases: threads, thick noise, the layer probe, thin parts. */
+void CheckLargerClouds(const std::string& folder)
+{
   {
     // A larger cloud, with every parallel stage split into many chunks: the
     // output must still not depend on the thread count. (The parallel
@@ -545,6 +541,41 @@ int main(int argc, char* argv[])
       ratioOnly,
       0.93,
       "bunny00 20K sigma 0.25 %: thin-part p99, defaults / ratio split alone");
+  }
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  if (argc < 2)
+  {
+    std::fprintf(stderr, "usage: TestCoreAccuracy MESHDIR [inward|triceratops|bunny00|larger]\n");
+    return 2;
+  }
+  // One part per ctest (core.accuracy.PART), so that each stays short under the
+  // sanitizers and two run at once; no part: all of them.
+  const std::string folder = argv[1];
+  const std::string part = argc > 2 ? argv[2] : "";
+  const bool all = part.empty();
+  if (!all && part != "inward" && part != "triceratops" && part != "bunny00" && part != "larger")
+  {
+    std::fprintf(stderr, "unknown part: %s\n", part.c_str());
+    return 2;
+  }
+  if (all || part == "inward")
+  {
+    CheckInwardNormals(folder);
+  }
+  for (const std::string model : { "triceratops", "bunny00" })
+  {
+    if (all || part == model)
+    {
+      CheckModel(folder, model);
+    }
+  }
+  if (all || part == "larger")
+  {
+    CheckLargerClouds(folder);
   }
   return coretest::Finish();
 }
