@@ -610,12 +610,14 @@ void ClassifyCells(const std::vector<Vec3>& points,
 {
   // The spacing is known here unless it is being measured beside the insertion
   // (then nothing is left out).
-  double sparseSpacing =
-    spacingAhead.valid() ? 0.0 : SparseSpacing(result.MeanNeighborDistance, parameters);
-  const std::vector<std::uint8_t> leaveOut = spacingAhead.valid()
-    ? std::vector<std::uint8_t>()
-    : SparsePointsToLeaveOut(
-        result.MeanNeighborDistance, sparseSpacing, parameters, result.LeftOutCount);
+  double sparseSpacing = 0.0;
+  std::vector<std::uint8_t> leaveOut;
+  if (!spacingAhead.valid())
+  {
+    sparseSpacing = SparseSpacing(result.MeanNeighborDistance, parameters);
+    leaveOut = SparsePointsToLeaveOut(
+      result.MeanNeighborDistance, sparseSpacing, parameters, result.LeftOutCount);
+  }
   cgal::Triangulate(points,
     triangulation,
     parameters.Threads,

@@ -8,6 +8,7 @@
 // clean sphere. The assertions are the measured levels with a margin.
 #include "CoreTestChecks.h"
 #include "dmlsBigBallClassifier.h"
+#include "dmlsSelection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -132,15 +133,14 @@ int main()
       touched[v] = 1;
     }
   }
-  const double spacingMedian = [&]()
-  {
-    std::vector<double> s(classification.MeanNeighborDistance);
-    std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
-    return s[s.size() / 2];
-  }();
+  std::vector<double> spacings = classification.MeanNeighborDistance;
+  const double sparseSpacing =
+    dmls::ClassifierParameters().OutlierSpacingFactor * dmls::Median(spacings);
+  std::size_t sparseCount = 0;
   for (std::size_t i = 0; i < withOutliers.size(); ++i)
   {
-    const bool sparse = classification.MeanNeighborDistance[i] > 3.0 * spacingMedian;
+    const bool sparse = classification.MeanNeighborDistance[i] > sparseSpacing;
+    sparseCount += sparse ? 1 : 0;
     sphereLeftOut += i < SphereSamples && sparse ? 1 : 0;
     onABall += sparse && touched[i] ? 1 : 0;
     if (i >= SphereSamples && std::abs(dmls::Norm(withOutliers[i]) - 1.0) > 0.1)
@@ -149,13 +149,10 @@ int main()
       farLeftOut += sparse ? 1 : 0;
     }
   }
-  Check(left.LeftOut ==
-      std::count_if(classification.MeanNeighborDistance.begin(),
-        classification.MeanNeighborDistance.end(),
-        [&](double s) { return s > 3.0 * spacingMedian; }),
-    "the points left out are the sparse ones",
+  Check(left.LeftOut == sparseCount,
+    "the points left out are the sparse ones (their count)",
     double(left.LeftOut),
-    double(left.LeftOut));
+    double(sparseCount));
   Check(sphereLeftOut == 0, "no sphere sample is left out", double(sphereLeftOut), 0.0);
   Check(farLeftOut >= 0.9 * farOutliers,
     "outliers farther than 0.1 from the sphere left out",
