@@ -170,6 +170,15 @@ const std::vector<Group>& Groups()
             s.FinalSurface = v;
             f->GenerateFinalSurfaceOn();
           } },
+        { "--watertight",
+          nullptr,
+          nullptr,
+          "make the final surface closed: the boundary of the inside Delaunay cells of the "
+          "smoothed points, by a minimum cut (open scans are closed along their convex hull)",
+          "WatertightFinalSurface",
+          nullptr,
+          [](const std::string&, const std::string&, Filter* f, Settings&)
+          { f->WatertightFinalSurfaceOn(); } },
         { "--balls",
           nullptr,
           "FILE",

@@ -119,11 +119,19 @@ int vtkDelaunayMLSSmoothing::RequestData(vtkInformation*,
       // layer there is a sparsely sampled part of the surface, never a group
       // off it.
       finalParameters.SparseLayerFactor = 0.0;
+      finalParameters.Watertight = this->WatertightFinalSurface;
       dmls::TriangleSurface surface = dmls::ReconstructCoconeSurface(result.Smoothed.Positions,
         kept,
         finalParameters,
-        conversion::Progress(this, finalShare, 0.99));
-      dmls::OrientTriangles(surface.Triangles, result.Smoothed.Positions, result.Smoothed.Normals);
+        conversion::Progress(this, finalShare, 0.99),
+        {},
+        result.Smoothed.Normals);
+      if (!finalParameters.Watertight)
+      {
+        // A closed surface already faces out.
+        dmls::OrientTriangles(
+          surface.Triangles, result.Smoothed.Positions, result.Smoothed.Normals);
+      }
       conversion::Warn(this, surface.Warnings);
       conversion::BuildSurface(
         input, result.Cloud, &result.Smoothed.Positions, surface.Triangles, finalSurface);
@@ -165,6 +173,8 @@ void vtkDelaunayMLSSmoothing::PrintSelf(ostream& os, vtkIndent indent)
   conversion::PrintMlsProperties(os, indent, *this);
   os << indent << "GenerateBalls: " << (this->GenerateBalls ? "On" : "Off") << "\n";
   os << indent << "GenerateFinalSurface: " << (this->GenerateFinalSurface ? "On" : "Off") << "\n";
+  os << indent << "WatertightFinalSurface: " << (this->WatertightFinalSurface ? "On" : "Off")
+     << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "NumberOfOutliers: " << this->NumberOfOutliers << "\n";
 }

@@ -256,7 +256,8 @@ public:
   /**
    * Keep at most two triangles per edge, best aligned with the pole vectors
    * first: an edge-manifold surface (default off for the preliminary surface,
-   * whose edges only feed the kernel; the final surface is always manifold).
+   * whose edges only feed the kernel; the final surface is always manifold
+   * or, with WatertightFinalSurface, closed).
    */
   vtkSetMacro(ManifoldSurface, bool);
   vtkGetMacro(ManifoldSurface, bool);
@@ -533,6 +534,22 @@ public:
 
   ///@{
   /**
+   * Make the final surface closed (default off: edge-manifold Cocone with its
+   * small holes closed): the boundary of the smoothed points' Delaunay cells
+   * that lie inside, chosen by a minimum cut that weighs each cell's side, as
+   * the oriented MLS normals of its vertices see it, against the area of the
+   * triangles between the two sides. No edge borders a hole and every
+   * triangle faces out; a few edges may be shared by four triangles where
+   * two parts touch. Open scans are closed along their convex hull. Costs
+   * about 1.2 KB per kept point more than the manifold surface.
+   */
+  vtkSetMacro(WatertightFinalSurface, bool);
+  vtkGetMacro(WatertightFinalSurface, bool);
+  vtkBooleanMacro(WatertightFinalSurface, bool);
+  ///@}
+
+  ///@{
+  /**
    * Threads for the per-point stages and (with TBB, from 600,000 points) the
    * Delaunay insertion; 0 (default) uses every core. Below 600,000 points the
    * insertion runs on one thread while the noise estimate runs on a second
@@ -604,6 +621,7 @@ protected:
   bool DropOutliers = true;
   bool GenerateBalls = false;
   bool GenerateFinalSurface = false;
+  bool WatertightFinalSurface = false;
   int NumberOfThreads = 0;
 
   double ClassificationTime = 0.0;

@@ -44,7 +44,8 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
     vtkErrorMacro("invalid parameter: SampleSelection must be 0 (ball labels) or 1 (all points)");
     return 0;
   }
-  const dmls::CoconeParameters parameters = conversion::CoconeParametersOf(*this);
+  dmls::CoconeParameters parameters = conversion::CoconeParametersOf(*this);
+  parameters.Watertight = this->Watertight;
   try
   {
     parameters.Validate();
@@ -52,7 +53,8 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
     const dmls::PreparedCloud cloud =
       dmls::PrepareCloud(xyz.data(), static_cast<std::size_t>(input->GetNumberOfPoints()));
     std::vector<std::uint32_t> sample;
-    // Outward per point (minus the classifier's inside direction), to orient the triangles.
+    // Outward per point (minus the classifier's inside direction), to orient
+    // the triangles, or to find the closed surface's inside.
     std::vector<dmls::Vec3> outward =
       conversion::UniquePointVectors(input, cloud, "InsideDirection");
     for (dmls::Vec3& direction : outward)
@@ -101,9 +103,22 @@ int vtkDelaunayPreliminarySurface::RequestData(vtkInformation*,
         labels, static_cast<dmls::SampleSide>(this->SampleSide != 0), source, warnings);
       conversion::Warn(this, warnings);
     }
+    if (parameters.Watertight)
+    {
+      // The input's own normals, where it has them, know its sides best.
+      std::vector<dmls::Vec3> normals = conversion::UniquePointVectors(input, cloud, "Normals");
+      if (!normals.empty())
+      {
+        outward.swap(normals);
+      }
+    }
     dmls::TriangleSurface surface = dmls::ReconstructCoconeSurface(
-      cloud.Points, sample, parameters, conversion::Progress(this, 0.5, 0.98));
-    dmls::OrientTriangles(surface.Triangles, cloud.Points, outward);
+      cloud.Points, sample, parameters, conversion::Progress(this, 0.5, 0.98), {}, outward);
+    if (!parameters.Watertight || outward.size() != cloud.Points.size())
+    {
+      // A closed surface already faces out.
+      dmls::OrientTriangles(surface.Triangles, cloud.Points, outward);
+    }
     conversion::Warn(this, surface.Warnings);
     conversion::BuildSurface(input, cloud, nullptr, surface.Triangles, output);
   }
@@ -137,5 +152,6 @@ void vtkDelaunayPreliminarySurface::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumComponentFraction: " << this->MinimumComponentFraction << "\n";
   os << indent << "ManifoldSurface: " << (this->ManifoldSurface ? "On" : "Off") << "\n";
   os << indent << "MaximumHoleEdges: " << this->MaximumHoleEdges << "\n";
+  os << indent << "Watertight: " << (this->Watertight ? "On" : "Off") << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
 }

@@ -130,6 +130,24 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Output a closed surface instead of the Cocone candidates (default off):
+   * the boundary of the sample's Delaunay cells that lie inside, chosen by a
+   * minimum cut that weighs each cell's side, as the outward directions of its
+   * vertices see it, against the area of the triangles between the two
+   * sides. No edge borders a hole and every triangle faces out. The outward
+   * directions are the input's point normals (e.g. the MLS output's), or
+   * minus its InsideDirection, or the classifier's; without any, the Cocone
+   * candidates are returned with a warning. Open scans are closed along their
+   * convex hull. Costs about 1.2 KB per sample point more than the Cocone
+   * surface. Replaces ManifoldSurface and the long-edge pruning.
+   */
+  vtkSetMacro(Watertight, bool);
+  vtkGetMacro(Watertight, bool);
+  vtkBooleanMacro(Watertight, bool);
+  ///@}
+
+  ///@{
   /** Threads (0 = every core, default). */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);
@@ -152,6 +170,7 @@ protected:
   double MinimumComponentFraction = 0.05;
   bool ManifoldSurface = false;
   int MaximumHoleEdges = 8;
+  bool Watertight = false;
   int NumberOfThreads = 0;
 
 private:

@@ -205,6 +205,11 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <BooleanDomain name="bool"/>
         <Documentation>Fill the Final Surface port with a Cocone surface of the smoothed points (the paper's Fig. 9). Off by default: it costs one more Delaunay triangulation.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="WatertightFinalSurface" command="SetWatertightFinalSurface" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="GenerateFinalSurface" value="1"/></Hints>
+        <Documentation>Make the Final Surface closed (off by default: an edge-manifold Cocone surface with its small holes closed). The surface is then the boundary of the smoothed points' Delaunay cells that lie inside, chosen by a minimum cut that weighs each cell's side, as the oriented MLS normals of its vertices see it, against the area of the triangles between the two sides: no edge borders a hole and every triangle faces out (a few edges may be shared by four triangles where two parts touch). Open scans are closed along their convex hull. Costs about 1.2 KB per kept point more.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Threads for the per-point stages and, from 600,000 points, the Delaunay insertion (0 = every core, default). Below 600,000 points the insertion runs on one thread while the noise estimate runs on a second (and the neighbour spacing too when LeaveOutSparsePoints is off; on, the insertion needs it first). The result does not depend on it.</Documentation>
@@ -227,7 +232,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
-        <Property name="DropOutliers"/><Property name="GenerateBalls"/><Property name="GenerateFinalSurface"/>
+        <Property name="DropOutliers"/><Property name="GenerateBalls"/><Property name="GenerateFinalSurface"/><Property name="WatertightFinalSurface"/>
         <Property name="NumberOfThreads"/>
       </PropertyGroup>
       <Hints>
@@ -355,6 +360,10 @@ All Points to reconstruct a surface from already smoothed points (the paper's Fi
       <IntVectorProperty name="MaximumHoleEdges" command="SetMaximumHoleEdges" number_of_elements="1" default_values="8" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000"/>
         <Documentation>With a manifold surface (Manifold Surface, and always for the Final Surface): close the holes bounded by at most this many edges, each by its shortest diagonals, never reusing an edge of the surface (default 8; 0 = none). The greedy selection leaves small holes where no candidate triangle fits both neighbours.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Watertight" command="SetWatertight" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Output a closed surface instead of the Cocone candidates (default off): the boundary of the sample's Delaunay cells that lie inside, chosen by a minimum cut that weighs each cell's side, as the outward directions of its vertices see it, against the area of the triangles between the two sides. No edge borders a hole and every triangle faces out. The outward directions are the input's point normals named Normals (as the Kernel MLS output has them), else minus its InsideDirection, else the classifier's; without any, the Cocone candidates come out with a warning. Open scans are closed along their convex hull. Replaces Manifold Surface and the long-edge pruning; costs about 1.2 KB per sample point more.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>

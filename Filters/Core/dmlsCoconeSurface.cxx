@@ -10,9 +10,13 @@
 #include "dmlsPreparedCloud.h"
 #include "dmlsSelection.h"
 
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <unordered_map>
 
@@ -27,6 +31,18 @@ constexpr double SparseLayerNearNoiseWidths = 4.0;
 /** A layer is a small part of a sample (measured: 7-16 % on the benchmark's
  * clouds and scans); more means there is no sheet to be sparser than. */
 constexpr double MaximumSparseLayerShare = 0.3;
+/**
+ * The watertight surface's costs (measured in the README on bunny00, elephant
+ * and fandisk at 20,000 points): a facet's weight against a cell's lean (1 / 2
+ * / 4 / 8: larger cuts thin parts off, smaller leaves sheets across concave
+ * gaps), a candidate's share of it, the lean from which a cell's side is sure
+ * (3 moves the elephant's surface off), and the pinched-edge repair.
+ */
+constexpr double WatertightFacetWeight = 4.0;
+constexpr double WatertightCandidateShare = 0.2;
+constexpr double WatertightSureLean = 3.5;
+constexpr double WatertightRepairSpacings = 3.0;
+constexpr int WatertightRepairRounds = 4;
 
 Vec3 Normalized(const Vec3& v)
 {
@@ -466,13 +482,404 @@ namespace
  * triangulation type (cgal::WithTriangulation). False when the Delaunay is
  * not 3-dimensional.
  */
+/** One arc of a flow network: its index in the list it was built from. */
+struct FlowArc
+{
+  std::uint32_t Pair = 0;
+};
+
+/**
+ * The vertices on the source side of a minimum s-t cut (Boykov-Kolmogorov
+ * maximum flow). `arcs` come in pairs, each followed by its reverse, with
+ * their capacities in `capacities`.
+ */
+std::vector<std::uint8_t> SourceSideOfMinimumCut(std::size_t vertexCount,
+  std::size_t source,
+  std::size_t sink,
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>& arcs,
+  std::vector<double>& capacities)
+{
+  using Graph = boost::compressed_sparse_row_graph<boost::directedS,
+    boost::no_property,
+    FlowArc,
+    boost::no_property,
+    std::uint32_t,
+    std::uint32_t>;
+  using Edge = boost::graph_traits<Graph>::edge_descriptor;
+  std::vector<FlowArc> pairs(arcs.size());
+  for (std::size_t i = 0; i < arcs.size(); ++i)
+  {
+    pairs[i].Pair = static_cast<std::uint32_t>(i);
+  }
+  const Graph graph(
+    boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), pairs.begin(), vertexCount);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>>().swap(arcs);
+  std::vector<FlowArc>().swap(pairs);
+  const auto edgeIndex = boost::get(boost::edge_index, graph);
+  const std::size_t arcCount = boost::num_edges(graph);
+  std::vector<Edge> byPair(arcCount);
+  for (const Edge e : boost::make_iterator_range(boost::edges(graph)))
+  {
+    byPair[graph[e].Pair] = e;
+  }
+  std::vector<double> capacity(arcCount), residual(arcCount);
+  std::vector<Edge> reverse(arcCount);
+  for (const Edge e : boost::make_iterator_range(boost::edges(graph)))
+  {
+    const std::uint32_t pair = graph[e].Pair;
+    capacity[boost::get(boost::edge_index, graph, e)] = capacities[pair];
+    reverse[boost::get(boost::edge_index, graph, e)] = byPair[pair ^ 1U];
+  }
+  std::vector<Edge>().swap(byPair);
+  std::vector<double>().swap(capacities);
+  std::vector<boost::default_color_type> color(vertexCount);
+  std::vector<Edge> predecessor(vertexCount);
+  std::vector<std::uint32_t> distance(vertexCount);
+  const auto vertexIndex = boost::get(boost::vertex_index, graph);
+  boost::boykov_kolmogorov_max_flow(graph,
+    boost::make_iterator_property_map(capacity.begin(), edgeIndex),
+    boost::make_iterator_property_map(residual.begin(), edgeIndex),
+    boost::make_iterator_property_map(reverse.begin(), edgeIndex),
+    boost::make_iterator_property_map(predecessor.begin(), vertexIndex),
+    boost::make_iterator_property_map(color.begin(), vertexIndex),
+    boost::make_iterator_property_map(distance.begin(), vertexIndex),
+    vertexIndex,
+    static_cast<std::uint32_t>(source),
+    static_cast<std::uint32_t>(sink));
+  std::vector<std::uint8_t> sourceSide(vertexCount, 0);
+  for (std::size_t v = 0; v < vertexCount; ++v)
+  {
+    sourceSide[v] = color[v] == boost::black_color ? 1 : 0;
+  }
+  return sourceSide;
+}
+
+/**
+ * How far each cell of the sample's Delaunay leans outside: the cosines, summed
+ * over its four vertices, between the vertex's outward direction and the way
+ * to the cell's Voronoi vertex (its centroid where that is unusable). Between
+ * -4 (all see it behind their tangent planes) and 4.
+ */
+template<typename CellHandle>
+std::vector<double> MeasureLean(const std::vector<Vec3>& samplePoints,
+  const std::vector<Vec3>& outward,
+  const std::vector<CellHandle>& cells,
+  const std::vector<Vec3>& centers,
+  const std::vector<std::uint8_t>& usable,
+  int threads)
+{
+  std::vector<double> lean(cells.size(), 0.0);
+  ParallelFor(cells.size(),
+    threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      for (std::size_t c = begin; c < end; ++c)
+      {
+        Vec3 at = centers[c];
+        if (!usable[c])
+        {
+          at = Vec3{ 0.0, 0.0, 0.0 };
+          for (int k = 0; k < 4; ++k)
+          {
+            at = at + 0.25 * samplePoints[cells[c]->vertex(k)->info()];
+          }
+        }
+        double sum = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          const std::uint32_t v = cells[c]->vertex(k)->info();
+          sum += Dot(Normalized(at - samplePoints[v]), outward[v]);
+        }
+        lean[c] = sum;
+      }
+    },
+    {});
+  return lean;
+}
+
+/**
+ * Inside or outside for every cell: the labelling that costs least (a minimum
+ * s-t cut, the unbounded side the source). A cell labelled against its lean
+ * pays the lean; a facet between an inside and an outside cell pays
+ * WatertightFacetWeight times its area over the squared spacing, a fraction
+ * WatertightCandidateShare of that for a Cocone candidate. Cells leaning by at
+ * least WatertightSureLean keep their side and tie the others to it.
+ */
+template<typename Triangulation>
+std::vector<std::uint8_t> LabelInsideCells(const std::vector<Vec3>& samplePoints,
+  const Triangulation& triangulation,
+  const std::vector<typename Triangulation::Cell_handle>& cells,
+  const std::vector<double>& lean,
+  const std::vector<std::uint8_t>& wall,
+  double spacing2)
+{
+  const std::size_t count = cells.size();
+  std::vector<std::int64_t> node(count, -1);
+  std::size_t nodes = 0;
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    if (std::abs(lean[c]) < WatertightSureLean)
+    {
+      node[c] = static_cast<std::int64_t>(nodes++);
+    }
+  }
+  const std::size_t source = nodes, sink = nodes + 1;
+  std::vector<double> toSource(nodes, 0.0), toSink(nodes, 0.0);
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    if (node[c] >= 0)
+    {
+      toSource[node[c]] += std::max(0.0, lean[c]);
+      toSink[node[c]] += std::max(0.0, -lean[c]);
+    }
+  }
+  // Arcs in pairs, each followed by its reverse.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> arcs;
+  std::vector<double> capacities;
+  auto link = [&](std::size_t a, std::size_t b, double forward, double backward)
+  {
+    arcs.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+    arcs.emplace_back(static_cast<std::uint32_t>(b), static_cast<std::uint32_t>(a));
+    capacities.push_back(forward);
+    capacities.push_back(backward);
+  };
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      const auto other = cells[c]->neighbor(k);
+      const std::int64_t d = triangulation.is_infinite(other) ? -1 : other->info();
+      if (d >= 0 && static_cast<std::size_t>(d) < c)
+      {
+        continue; // each finite facet once
+      }
+      const bool cFree = node[c] >= 0, dFree = d >= 0 && node[d] >= 0;
+      if (!cFree && !dFree)
+      {
+        continue;
+      }
+      const Vec3 a = cgal::ToVec(cells[c]->vertex((k + 1) % 4)->point());
+      const Vec3 b = cgal::ToVec(cells[c]->vertex((k + 2) % 4)->point());
+      const Vec3 e = cgal::ToVec(cells[c]->vertex((k + 3) % 4)->point());
+      const double w = WatertightFacetWeight * 0.5 * Norm(Cross(b - a, e - a)) / spacing2 *
+        (wall[4 * c + k] ? WatertightCandidateShare : 1.0);
+      if (cFree && dFree)
+      {
+        link(node[c], node[d], w, w);
+        continue;
+      }
+      // One side is sure (or unbounded, hence outside): the facet ties the other to it.
+      const std::size_t free = cFree ? node[c] : node[d];
+      const bool sureInside = cFree ? (d >= 0 && lean[d] < 0.0) : lean[c] < 0.0;
+      (sureInside ? toSink : toSource)[free] += w;
+    }
+  }
+  for (std::size_t v = 0; v < nodes; ++v)
+  {
+    link(source, v, toSource[v], 0.0);
+    link(v, sink, toSink[v], 0.0);
+  }
+  const std::vector<std::uint8_t> outside =
+    SourceSideOfMinimumCut(nodes + 2, source, sink, arcs, capacities);
+  std::vector<std::uint8_t> inside(count, 1);
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    inside[c] = node[c] >= 0 ? (outside[node[c]] ? 0 : 1) : (lean[c] < 0.0 ? 1 : 0);
+  }
+  return inside;
+}
+
+/**
+ * Where the inside cells around an edge form two or more runs, four or more
+ * triangles meet there: the cells of the cheaper side around it (each costs 1
+ * plus its lean against the change) change sides, so that the edge becomes
+ * interior, but only cells no longer than WatertightRepairSpacings spacings,
+ * as a large one would bridge a gap. A few rounds: a change can pinch a
+ * neighbouring edge.
+ */
+template<typename Triangulation>
+void RepairPinchedEdges(const Triangulation& triangulation,
+  const std::vector<typename Triangulation::Cell_handle>& cells,
+  const std::vector<double>& lean,
+  double spacing2,
+  std::vector<std::uint8_t>& inside)
+{
+  const std::size_t count = cells.size();
+  const double reach2 = WatertightRepairSpacings * WatertightRepairSpacings * spacing2;
+  auto insideNeighbor = [&](std::size_t c, int k)
+  {
+    const auto other = cells[c]->neighbor(k);
+    return !triangulation.is_infinite(other) && inside[other->info()];
+  };
+  for (int round = 0; round < WatertightRepairRounds; ++round)
+  {
+    // Each pinched edge once, in vertex-id order, with a cell and its two ends there.
+    std::map<std::uint64_t, std::pair<std::size_t, std::array<int, 2>>> pinched;
+    std::unordered_map<std::uint64_t, int> uses;
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      if (!inside[c])
+      {
+        continue;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        if (insideNeighbor(c, k))
+        {
+          continue;
+        }
+        for (int x = 0; x < 4; ++x)
+        {
+          for (int y = x + 1; y < 4; ++y)
+          {
+            if (x == k || y == k)
+            {
+              continue;
+            }
+            const std::uint64_t key =
+              EdgeKey(cells[c]->vertex(x)->info(), cells[c]->vertex(y)->info());
+            if (++uses[key] == 3)
+            {
+              pinched.emplace(key, std::make_pair(c, std::array<int, 2>{ x, y }));
+            }
+          }
+        }
+      }
+    }
+    if (pinched.empty())
+    {
+      return;
+    }
+    for (const auto& entry : pinched)
+    {
+      const auto ring = triangulation.incident_cells(
+        cells[entry.second.first], entry.second.second[0], entry.second.second[1]);
+      // The ring in cell-number order, so that the sums below do not depend on
+      // where CGAL's circulator starts.
+      std::vector<std::int64_t> around;
+      bool canFill = true, canEmpty = true;
+      auto cell = ring;
+      do
+      {
+        if (triangulation.is_infinite(cell))
+        {
+          canFill = false;
+        }
+        else
+        {
+          around.push_back(cell->info());
+        }
+      } while (++cell != ring);
+      std::sort(around.begin(), around.end());
+      double toOutside = 0.0, toInside = 0.0;
+      for (const std::int64_t c : around)
+      {
+        double longest2 = 0.0;
+        for (int x = 0; x < 4; ++x)
+        {
+          for (int y = x + 1; y < 4; ++y)
+          {
+            longest2 = std::max(longest2,
+              SquaredDistance(cgal::ToVec(cells[c]->vertex(x)->point()),
+                cgal::ToVec(cells[c]->vertex(y)->point())));
+          }
+        }
+        const bool small = longest2 <= reach2;
+        if (inside[c])
+        {
+          toOutside += 1.0 + std::max(0.0, -lean[c]);
+          canEmpty = canEmpty && small;
+        }
+        else
+        {
+          toInside += 1.0 + std::max(0.0, lean[c]);
+          canFill = canFill && small;
+        }
+      }
+      if (!canFill && !canEmpty)
+      {
+        continue;
+      }
+      const bool fill = canFill && (!canEmpty || toInside < toOutside);
+      for (const std::int64_t c : around)
+      {
+        inside[c] = fill ? 1 : 0;
+      }
+    }
+  }
+}
+
+/**
+ * A closed surface from the sample's Delaunay cells: the triangles between
+ * the inside and the outside cells (LabelInsideCells, RepairPinchedEdges),
+ * each wound to face out of its inside cell. They bound a set of cells, so
+ * every edge has an even number of them.
+ */
+template<typename Triangulation>
+std::vector<std::array<std::uint32_t, 3>> BoundInsideCells(const std::vector<Vec3>& samplePoints,
+  const std::vector<Vec3>& outward,
+  const Triangulation& triangulation,
+  const std::vector<typename Triangulation::Cell_handle>& cells,
+  const std::vector<Vec3>& centers,
+  const std::vector<std::uint8_t>& usable,
+  const std::vector<std::uint8_t>& wall,
+  int threads)
+{
+  const std::size_t count = cells.size();
+  const std::vector<double> lean =
+    MeasureLean(samplePoints, outward, cells, centers, usable, threads);
+  // The squared spacing: the median squared length of one edge of every
+  // seventh cell.
+  std::vector<double> lengths;
+  lengths.reserve(count / 7 + 1);
+  for (std::size_t c = 0; c < count; c += 7)
+  {
+    lengths.push_back(SquaredDistance(
+      samplePoints[cells[c]->vertex(0)->info()], samplePoints[cells[c]->vertex(1)->info()]));
+  }
+  double spacing2 = lengths.empty() ? 0.0 : Median(lengths);
+  spacing2 = spacing2 > 0.0 ? spacing2 : 1.0;
+  std::vector<std::uint8_t> inside =
+    LabelInsideCells(samplePoints, triangulation, cells, lean, wall, spacing2);
+  RepairPinchedEdges(triangulation, cells, lean, spacing2, inside);
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    if (!inside[c])
+    {
+      continue;
+    }
+    for (int k = 0; k < 4; ++k)
+    {
+      const auto other = cells[c]->neighbor(k);
+      if (!triangulation.is_infinite(other) && inside[other->info()])
+      {
+        continue;
+      }
+      std::array<std::uint32_t, 3> t{ cells[c]->vertex((k + 1) % 4)->info(),
+        cells[c]->vertex((k + 2) % 4)->info(),
+        cells[c]->vertex((k + 3) % 4)->info() };
+      const Vec3 away = cgal::FacetNormalAwayFrom(cells[c], k);
+      const Vec3 normal =
+        Cross(samplePoints[t[1]] - samplePoints[t[0]], samplePoints[t[2]] - samplePoints[t[0]]);
+      if (Dot(normal, away) < 0.0)
+      {
+        std::swap(t[1], t[2]);
+      }
+      triangles.push_back(t);
+    }
+  }
+  return triangles;
+}
+
 template<typename Triangulation>
 bool FindCoconeCandidates(const std::vector<Vec3>& samplePoints,
   const CoconeParameters& parameters,
   const ProgressCallback& progress,
   Triangulation& triangulation,
   std::vector<Vec3>& pole,
-  std::vector<std::array<std::uint32_t, 3>>& candidates)
+  std::vector<std::array<std::uint32_t, 3>>& candidates,
+  const std::vector<Vec3>* outward = nullptr)
 {
   cgal::Triangulate(samplePoints, triangulation, parameters.Threads, SubRange(progress, 0.08, 0.4));
   if (triangulation.dimension() < 3)
@@ -578,6 +985,8 @@ bool FindCoconeCandidates(const std::vector<Vec3>& samplePoints,
     const double cb = lb > 0.0 ? Dot(db, v) / lb : 0.0;
     return std::min(ca, cb) <= sinTheta && std::max(ca, cb) >= -sinTheta;
   };
+  // With outward directions, the candidates are walls of the cells' labelling.
+  std::vector<std::uint8_t> wall(outward ? 4 * cells.size() : 0, 0);
   const double facetCount =
     static_cast<double>(std::max<std::size_t>(1, triangulation.number_of_finite_facets()));
   std::size_t facetsSeen = 0;
@@ -618,7 +1027,20 @@ bool FindCoconeCandidates(const std::vector<Vec3>& samplePoints,
     if (keep)
     {
       candidates.push_back(triangle);
+      if (outward)
+      {
+        wall[4 * a + index] = 1;
+        if (!ray)
+        {
+          wall[4 * other->info() + other->index(cell)] = 1;
+        }
+      }
     }
+  }
+  if (outward)
+  {
+    candidates = BoundInsideCells(
+      samplePoints, *outward, triangulation, cells, centers, usable, wall, parameters.Threads);
   }
   Report(progress, 0.9);
   return true;
@@ -864,6 +1286,71 @@ void ExtractManifold(std::vector<std::array<std::uint32_t, 3>>& candidates,
 }
 
 /**
+ * Drops the closed pieces with fewer than 1 % of the largest piece's
+ * triangles and fewer than 64: single cells or small clusters that the
+ * labelling left inside in the noise (a separate object of a scene has more).
+ * A dropped piece is closed, so what stays is closed too.
+ */
+void DropBubbles(std::vector<std::array<std::uint32_t, 3>>& triangles)
+{
+  const std::size_t count = triangles.size();
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> byEdge;
+  byEdge.reserve(3 * count);
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      byEdge[EdgeKey(triangles[t][k], triangles[t][(k + 1) % 3])].push_back(t);
+    }
+  }
+  std::vector<std::int64_t> piece(count, -1);
+  std::vector<std::size_t> sizes, stack;
+  for (std::size_t seed = 0; seed < count; ++seed)
+  {
+    if (piece[seed] >= 0)
+    {
+      continue;
+    }
+    const auto id = static_cast<std::int64_t>(sizes.size());
+    sizes.push_back(0);
+    piece[seed] = id;
+    stack.push_back(seed);
+    while (!stack.empty())
+    {
+      const std::size_t t = stack.back();
+      stack.pop_back();
+      ++sizes.back();
+      for (int k = 0; k < 3; ++k)
+      {
+        for (std::size_t u : byEdge[EdgeKey(triangles[t][k], triangles[t][(k + 1) % 3])])
+        {
+          if (piece[u] < 0)
+          {
+            piece[u] = id;
+            stack.push_back(u);
+          }
+        }
+      }
+    }
+  }
+  if (sizes.empty())
+  {
+    return;
+  }
+  const std::size_t largest = *std::max_element(sizes.begin(), sizes.end());
+  std::vector<std::array<std::uint32_t, 3>> kept;
+  kept.reserve(count);
+  for (std::size_t t = 0; t < count; ++t)
+  {
+    if (100 * sizes[piece[t]] >= largest || sizes[piece[t]] >= 64)
+    {
+      kept.push_back(triangles[t]);
+    }
+  }
+  triangles.swap(kept);
+}
+
+/**
  * Drops the pieces smaller than MinimumComponentFraction of the largest whose
  * median edge is SparseComponentEdgeFactor times the largest piece's.
  */
@@ -964,7 +1451,8 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>& sample,
   const CoconeParameters& parameters,
   const ProgressCallback& progress,
-  const std::vector<double>& cloudSpacing)
+  const std::vector<double>& cloudSpacing,
+  const std::vector<Vec3>& outward)
 {
   parameters.Validate();
   TriangleSurface surface;
@@ -991,6 +1479,21 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   std::vector<Vec3> pole;
   std::vector<std::array<std::uint32_t, 3>> candidates;
   bool spans3D = false;
+  const bool watertight = parameters.Watertight && outward.size() == points.size();
+  if (parameters.Watertight && !watertight)
+  {
+    surface.Warnings.push_back(
+      "a watertight surface needs oriented normals: the Cocone candidates are returned instead");
+  }
+  std::vector<Vec3> sampleOutward;
+  if (watertight)
+  {
+    sampleOutward.reserve(used->size());
+    for (std::uint32_t index : *used)
+    {
+      sampleOutward.push_back(Normalized(outward[index]));
+    }
+  }
   // The triangulation type of the classification of the whole cloud, not the
   // one the sample's size alone would pick: glibc and TBB's allocator do not
   // share freed memory, and at 1M a sequential triangulation of the 80K
@@ -1000,27 +1503,36 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     parameters.Threads,
     [&](auto& triangulation)
     {
-      spans3D =
-        FindCoconeCandidates(samplePoints, parameters, progress, triangulation, pole, candidates);
+      spans3D = FindCoconeCandidates(samplePoints,
+        parameters,
+        progress,
+        triangulation,
+        pole,
+        candidates,
+        watertight ? &sampleOutward : nullptr);
     });
   if (!spans3D)
   {
     surface.Warnings.push_back("the surface sample does not span 3D: no preliminary surface");
     return surface;
   }
-  if (parameters.MaximumEdgeFactor > 0.0 && !candidates.empty())
+  if (watertight)
+  {
+    DropBubbles(candidates);
+  }
+  if (!watertight && parameters.MaximumEdgeFactor > 0.0 && !candidates.empty())
   {
     DropLongTriangles(candidates, samplePoints, parameters);
   }
-  if (parameters.EdgeSpacingFactor > 0.0 && !candidates.empty())
+  if (!watertight && parameters.EdgeSpacingFactor > 0.0 && !candidates.empty())
   {
     DropLongEdges(candidates, samplePoints, parameters, progress);
   }
-  if (parameters.Manifold && !candidates.empty())
+  if (!watertight && parameters.Manifold && !candidates.empty())
   {
     ExtractManifold(candidates, samplePoints, pole, parameters);
   }
-  if (parameters.MinimumComponentFraction > 0.0 && !candidates.empty())
+  if (!watertight && parameters.MinimumComponentFraction > 0.0 && !candidates.empty())
   {
     DropSparsePieces(candidates, samplePoints, parameters);
   }
@@ -1033,8 +1545,16 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
     }
     // Vertex ids in increasing order: CGAL's vertex order within a cell (hence
     // a triangle's orientation) depends on the insertion order, this does not.
-    // Cocone gives no consistent orientation anyway.
-    std::sort(tri.begin(), tri.end());
+    // Cocone gives no consistent orientation anyway; the closed surface does,
+    // so there the smallest id goes first and the winding stays.
+    if (watertight)
+    {
+      std::rotate(tri.begin(), std::min_element(tri.begin(), tri.end()), tri.end());
+    }
+    else
+    {
+      std::sort(tri.begin(), tri.end());
+    }
     surface.Triangles.push_back(tri);
   }
   std::sort(surface.Triangles.begin(), surface.Triangles.end());

@@ -4,7 +4,8 @@
  * Stage 2 of the method: the preliminary surface, reconstructed with Cocone
  * from a sample of the points (the points on inner big balls). A second
  * Delaunay triangulation is built on the sample alone; the triangles whose
- * dual Voronoi edge meets the cocone of all three vertices are kept.
+ * dual Voronoi edge meets the cocone of all three vertices are kept, or, for
+ * a closed surface (Watertight), those between its inside and outside cells.
  */
 #ifndef dmlsCoconeSurface_h
 #define dmlsCoconeSurface_h
@@ -91,6 +92,15 @@ struct CoconeParameters
    * diagonals, never reusing an edge of the surface.
    */
   int MaximumHoleEdges = 8;
+  /**
+   * Instead of the candidates, the boundary of the sample's Delaunay cells
+   * that lie inside by the given outward directions: a closed surface, with
+   * no boundary edge, each triangle facing out (needs those directions;
+   * without them the candidates are returned, with a warning). Replaces
+   * Manifold and the pruning of long edges and small pieces; closed pieces
+   * of fewer than 64 triangles and 1 % of the largest one's are dropped.
+   */
+  bool Watertight = false;
   int Threads = 0;
 
   void Validate() const;
@@ -110,12 +120,15 @@ struct TriangleSurface
  * `cloudSpacing`, per point of `points`, is its mean distance to its 5 nearest
  * among all of them (ClassifyBigBalls's MeanNeighborDistance), which the
  * sparse-layer test reads; empty = measured here when that test runs.
+ * `outward`, per point of `points`, are unit outward directions (oriented
+ * normals) for Watertight.
  */
 TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   const std::vector<std::uint32_t>& sample,
   const CoconeParameters& parameters,
   const ProgressCallback& progress = {},
-  const std::vector<double>& cloudSpacing = {});
+  const std::vector<double>& cloudSpacing = {},
+  const std::vector<Vec3>& outward = {});
 
 /**
  * Give each triangle the vertex order whose normal agrees with the summed

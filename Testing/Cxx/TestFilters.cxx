@@ -337,6 +337,121 @@ int main()
       "the final surface lies within 0.7 sigma of the sphere");
   }
 
+  // With WatertightFinalSurface the final surface is closed: no edge borders a
+  // hole, its triangles face out (their signed volume is the sphere's), and
+  // the triangles themselves, not only their vertices, lie close to the
+  // sphere. The preliminary-surface filter fed with the smoothed points and
+  // their MLS normals makes the same kind of surface.
+  {
+    struct Closure
+    {
+      std::size_t Edges = 0, Boundary = 0, Overfull = 0, Inward = 0, Triangles = 0;
+      double Volume = 0.0, AreaRms = 0.0;
+    };
+    auto measure = [](vtkPolyData* surface)
+    {
+      Closure c;
+      std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+      vtkNew<vtkIdList> cell;
+      double area = 0.0, weighted = 0.0;
+      vtkCellArray* polys = surface->GetPolys();
+      for (polys->InitTraversal(); polys->GetNextCell(cell);)
+      {
+        double p[3][3];
+        for (int k = 0; k < 3; ++k)
+        {
+          const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % 3);
+          ++edges[{ std::min(a, b), std::max(a, b) }];
+          surface->GetPoint(cell->GetId(k), p[k]);
+        }
+        const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
+        const double v[3] = { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] };
+        const double n[3] = {
+          u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]
+        };
+        const double centroid[3] = { (p[0][0] + p[1][0] + p[2][0]) / 3.0,
+          (p[0][1] + p[1][1] + p[2][1]) / 3.0,
+          (p[0][2] + p[1][2] + p[2][2]) / 3.0 };
+        c.Volume += (p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) -
+                      p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
+                      p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0])) /
+          6.0;
+        c.Inward += n[0] * centroid[0] + n[1] * centroid[1] + n[2] * centroid[2] < 0.0;
+        const double a = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        const double d = std::sqrt(centroid[0] * centroid[0] + centroid[1] * centroid[1] +
+                           centroid[2] * centroid[2]) -
+          1.0;
+        area += a;
+        weighted += a * d * d;
+        ++c.Triangles;
+      }
+      c.Edges = edges.size();
+      for (const auto& e : edges)
+      {
+        c.Boundary += e.second == 1;
+        c.Overfull += e.second > 2;
+      }
+      c.AreaRms = area > 0.0 ? std::sqrt(weighted / area) : 0.0;
+      return c;
+    };
+    vtkNew<vtkDelaunayMLSSmoothing> closedRun;
+    closedRun->SetInputData(cloud);
+    closedRun->GenerateFinalSurfaceOn();
+    closedRun->WatertightFinalSurfaceOn();
+    closedRun->Update();
+    vtkNew<vtkDelaunayPreliminarySurface> refit;
+    refit->SetInputConnection(closedRun->GetOutputPort(0));
+    refit->SetSampleSelection(vtkDelaunayPreliminarySurface::ALL_POINTS);
+    refit->WatertightOn();
+    refit->Update();
+    vtkNew<vtkDelaunayMLSSmoothing> oneThread;
+    oneThread->SetInputData(cloud);
+    oneThread->GenerateFinalSurfaceOn();
+    oneThread->WatertightFinalSurfaceOn();
+    oneThread->SetNumberOfThreads(1);
+    oneThread->Update();
+    auto connectivity = [](vtkPolyData* surface)
+    {
+      std::vector<vtkIdType> ids;
+      vtkNew<vtkIdList> cell;
+      vtkCellArray* polys = surface->GetPolys();
+      for (polys->InitTraversal(); polys->GetNextCell(cell);)
+      {
+        for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+        {
+          ids.push_back(cell->GetId(k));
+        }
+      }
+      return ids;
+    };
+    Check(connectivity(oneThread->GetOutput(5)) == connectivity(closedRun->GetOutput(5)),
+      "the watertight final surface is the same on 1 and 2 threads");
+    const double sphereVolume = 4.0 / 3.0 * 3.14159265358979323846;
+    for (const auto& run : { std::make_pair("final surface", closedRun->GetOutput(5)),
+           std::make_pair("preliminary surface of the smoothed points", refit->GetOutput()) })
+    {
+      const Closure c = measure(run.second);
+      std::printf("watertight %s: %zu triangles, %zu edges, %zu on a hole, %zu with > 2 "
+                  "triangles, %zu facing in, volume %.4f of the sphere's, area-weighted RMS "
+                  "%.3f sigma\n",
+        run.first,
+        c.Triangles,
+        c.Edges,
+        c.Boundary,
+        c.Overfull,
+        c.Inward,
+        c.Volume / sphereVolume,
+        c.AreaRms / sigma);
+      const std::string name = std::string("watertight ") + run.first;
+      Check(c.Triangles > 10000 && c.Boundary == 0, name + ": closed, no edge on a hole");
+      Check(c.Overfull <= c.Edges / 1000, name + ": at most 0.1 % of the edges non-manifold");
+      Check(c.Inward <= c.Triangles / 1000, name + ": at most 0.1 % of the triangles face in");
+      Check(std::abs(c.Volume / sphereVolume - 1.0) < 0.03,
+        name + ": encloses the sphere's volume within 3 %");
+      Check(c.AreaRms < 0.7 * sigma, name + ": its triangles lie within 0.7 sigma of the sphere");
+    }
+  }
+
   // The final surface does not depend on the thread count or the run: the
   // Delaunay's cell order varies from run to run (CGAL's spatial sort shuffles
   // with a process-wide random state), which the hole closing must not see.

@@ -38,7 +38,7 @@ NON_DEFAULTS = {
         "RadiusClamp": 4.0, "ResidualThreshold": 6.0, "SameSideTolerance": 2.0, "SheetGapRatio": 3.0, "SheetGapNoiseWidths": 1.5, "MaximumSpreadSize": 40, "SpreadSizeNoiseFactor": 10.0, "KeepNoiseWidths": 2.0, "MaximumMoveNoiseWidths": 6.0, "OverSurfaceVotes": 8, "LayerProbeVotes": 5, "MaximumResidualNoiseWidths": 2.0, "MinimumSpreadSize": 12, "RemoveFloatingPoints": 1, "DropOutliers": 0, "GenerateBalls": 1,
         "GenerateFinalSurface": 1, "NumberOfThreads": 2, "Labeling": 1, "SparseSampleFactor": 4.0, "SparseLayerFactor": 2.0,
         "EdgeSpacingFactor": 5.0, "MinimumComponentFraction": 0.1, "SpreadScale": 1.2,
-        "ManifoldSurface": 1, "MaximumHoleEdges": 5,
+        "ManifoldSurface": 1, "MaximumHoleEdges": 5, "WatertightFinalSurface": 1,
     },
     "DelaunayMLSBigBallClassifier": {
         "Rho": 1.8, "KNeighbors": 6, "BigBallRule": 1, "ThetaFF": 14.0, "ThetaIF": 7.0,
@@ -47,7 +47,7 @@ NON_DEFAULTS = {
     "DelaunayMLSPreliminarySurface": {
         "SampleSelection": 1, "SampleSide": 1, "CoconeAngle": 30.0, "MaximumEdgeFactor": 5.0,
         "NumberOfThreads": 1, "SparseSampleFactor": 0.0, "SparseLayerFactor": 0.0, "EdgeSpacingFactor": 4.0,
-        "MinimumComponentFraction": 0.0, "ManifoldSurface": 1, "MaximumHoleEdges": 5,
+        "MinimumComponentFraction": 0.0, "ManifoldSurface": 1, "MaximumHoleEdges": 5, "Watertight": 1,
     },
     "DelaunayMLSKernelSmoothing": {
         "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 1, "PolynomialDegree": 1,
