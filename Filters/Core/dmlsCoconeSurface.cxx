@@ -476,12 +476,6 @@ void CoconeParameters::Validate() const
 
 namespace
 {
-/**
- * Cocone candidate triangles of the sample: Delaunay, the unit pole vectors,
- * and the facets whose dual Voronoi edge meets the cocone of each vertex, for either
- * triangulation type (cgal::WithTriangulation). False when the Delaunay is
- * not 3-dimensional.
- */
 /** One arc of a flow network: its index in the list it was built from. */
 struct FlowArc
 {
@@ -669,9 +663,9 @@ std::vector<std::uint8_t> LabelInsideCells(const std::vector<Vec3>& samplePoints
         continue;
       }
       // One side is sure (or unbounded, hence outside): the facet ties the other to it.
-      const std::size_t free = cFree ? node[c] : node[d];
+      const std::size_t unsure = cFree ? node[c] : node[d];
       const bool sureInside = cFree ? (d >= 0 && lean[d] < 0.0) : lean[c] < 0.0;
-      (sureInside ? toSink : toSource)[free] += w;
+      (sureInside ? toSink : toSource)[unsure] += w;
     }
   }
   for (std::size_t v = 0; v < nodes; ++v)
@@ -872,6 +866,14 @@ std::vector<std::array<std::uint32_t, 3>> BoundInsideCells(const std::vector<Vec
   return triangles;
 }
 
+/**
+ * Cocone candidate triangles of the sample: Delaunay, the unit pole vectors,
+ * and the facets whose dual Voronoi edge meets the cocone of each vertex, for either
+ * triangulation type (cgal::WithTriangulation). With `outward` (per sample
+ * point) the candidates give way to the closed surface of BoundInsideCells,
+ * in which they are cheaper to cut. False when the Delaunay is not
+ * 3-dimensional.
+ */
 template<typename Triangulation>
 bool FindCoconeCandidates(const std::vector<Vec3>& samplePoints,
   const CoconeParameters& parameters,
