@@ -1520,23 +1520,27 @@ TriangleSurface ReconstructCoconeSurface(const std::vector<Vec3>& points,
   }
   if (watertight)
   {
+    // Closed by construction: pruning would open it.
     DropBubbles(candidates);
   }
-  if (!watertight && parameters.MaximumEdgeFactor > 0.0 && !candidates.empty())
+  else if (!candidates.empty())
   {
-    DropLongTriangles(candidates, samplePoints, parameters);
-  }
-  if (!watertight && parameters.EdgeSpacingFactor > 0.0 && !candidates.empty())
-  {
-    DropLongEdges(candidates, samplePoints, parameters, progress);
-  }
-  if (!watertight && parameters.Manifold && !candidates.empty())
-  {
-    ExtractManifold(candidates, samplePoints, pole, parameters);
-  }
-  if (!watertight && parameters.MinimumComponentFraction > 0.0 && !candidates.empty())
-  {
-    DropSparsePieces(candidates, samplePoints, parameters);
+    if (parameters.MaximumEdgeFactor > 0.0)
+    {
+      DropLongTriangles(candidates, samplePoints, parameters);
+    }
+    if (parameters.EdgeSpacingFactor > 0.0 && !candidates.empty())
+    {
+      DropLongEdges(candidates, samplePoints, parameters, progress);
+    }
+    if (parameters.Manifold && !candidates.empty())
+    {
+      ExtractManifold(candidates, samplePoints, pole, parameters);
+    }
+    if (parameters.MinimumComponentFraction > 0.0 && !candidates.empty())
+    {
+      DropSparsePieces(candidates, samplePoints, parameters);
+    }
   }
   surface.Triangles.reserve(candidates.size());
   for (auto tri : candidates)

@@ -98,6 +98,52 @@ double SphereRms(vtkPolyData* data)
   }
   return std::sqrt(sum / std::max<vtkIdType>(1, data->GetNumberOfPoints()));
 }
+
+/** How many triangles share each edge of a triangle surface. */
+struct EdgeCounts
+{
+  std::size_t Edges = 0, Boundary = 0, Interior = 0, Overfull = 0;
+};
+
+EdgeCounts CountEdges(vtkPolyData* surface)
+{
+  std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+  vtkNew<vtkIdList> cell;
+  vtkCellArray* polys = surface->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % 3);
+      ++edges[{ std::min(a, b), std::max(a, b) }];
+    }
+  }
+  EdgeCounts counts;
+  counts.Edges = edges.size();
+  for (const auto& e : edges)
+  {
+    counts.Boundary += e.second == 1;
+    counts.Interior += e.second == 2;
+    counts.Overfull += e.second > 2;
+  }
+  return counts;
+}
+
+/** The point ids of a surface's cells, in order. */
+std::vector<vtkIdType> Connectivity(vtkPolyData* surface)
+{
+  std::vector<vtkIdType> ids;
+  vtkNew<vtkIdList> cell;
+  vtkCellArray* polys = surface->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(cell);)
+  {
+    for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
+    {
+      ids.push_back(cell->GetId(k));
+    }
+  }
+  return ids;
+}
 } // namespace
 
 int main()
@@ -281,44 +327,18 @@ int main()
   // interior (92 % with MaximumHoleEdges 0: closing removes 68 % of the
   // boundary edges), RMS 0.6 sigma.
   {
-    struct EdgeCounts
-    {
-      std::size_t Edges = 0, Interior = 0, Overfull = 0;
-    };
-    auto countEdges = [](vtkPolyData* surface)
-    {
-      std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
-      vtkNew<vtkIdList> cell;
-      vtkCellArray* polys = surface->GetPolys();
-      for (polys->InitTraversal(); polys->GetNextCell(cell);)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % 3);
-          ++edges[{ std::min(a, b), std::max(a, b) }];
-        }
-      }
-      EdgeCounts counts;
-      counts.Edges = edges.size();
-      for (const auto& e : edges)
-      {
-        counts.Interior += e.second == 2;
-        counts.Overfull += e.second > 2;
-      }
-      return counts;
-    };
     vtkNew<vtkDelaunayMLSSmoothing> withFinal;
     withFinal->SetInputData(cloud);
     withFinal->GenerateFinalSurfaceOn();
     withFinal->Update();
     vtkPolyData* finalSurface = withFinal->GetOutput(5);
-    const EdgeCounts closed = countEdges(finalSurface);
+    const EdgeCounts closed = CountEdges(finalSurface);
     vtkNew<vtkDelaunayMLSSmoothing> withHoles;
     withHoles->SetInputData(cloud);
     withHoles->GenerateFinalSurfaceOn();
     withHoles->SetMaximumHoleEdges(0);
     withHoles->Update();
-    const EdgeCounts open = countEdges(withHoles->GetOutput(5));
+    const EdgeCounts open = CountEdges(withHoles->GetOutput(5));
     std::printf("final surface: %lld triangles, %zu edges, %zu interior, %zu with > 2 triangles; "
                 "%zu of %zu interior without closing holes\n",
       static_cast<long long>(finalSurface->GetNumberOfPolys()),
@@ -345,13 +365,14 @@ int main()
   {
     struct Closure
     {
-      std::size_t Edges = 0, Boundary = 0, Overfull = 0, Inward = 0, Triangles = 0;
+      EdgeCounts Edges;
+      std::size_t Inward = 0, Triangles = 0;
       double Volume = 0.0, AreaRms = 0.0;
     };
     auto measure = [](vtkPolyData* surface)
     {
       Closure c;
-      std::map<std::pair<vtkIdType, vtkIdType>, int> edges;
+      c.Edges = CountEdges(surface);
       vtkNew<vtkIdList> cell;
       double area = 0.0, weighted = 0.0;
       vtkCellArray* polys = surface->GetPolys();
@@ -360,8 +381,6 @@ int main()
         double p[3][3];
         for (int k = 0; k < 3; ++k)
         {
-          const vtkIdType a = cell->GetId(k), b = cell->GetId((k + 1) % 3);
-          ++edges[{ std::min(a, b), std::max(a, b) }];
           surface->GetPoint(cell->GetId(k), p[k]);
         }
         const double u[3] = { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] };
@@ -385,12 +404,6 @@ int main()
         weighted += a * d * d;
         ++c.Triangles;
       }
-      c.Edges = edges.size();
-      for (const auto& e : edges)
-      {
-        c.Boundary += e.second == 1;
-        c.Overfull += e.second > 2;
-      }
       c.AreaRms = area > 0.0 ? std::sqrt(weighted / area) : 0.0;
       return c;
     };
@@ -410,21 +423,7 @@ int main()
     oneThread->WatertightFinalSurfaceOn();
     oneThread->SetNumberOfThreads(1);
     oneThread->Update();
-    auto connectivity = [](vtkPolyData* surface)
-    {
-      std::vector<vtkIdType> ids;
-      vtkNew<vtkIdList> cell;
-      vtkCellArray* polys = surface->GetPolys();
-      for (polys->InitTraversal(); polys->GetNextCell(cell);)
-      {
-        for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
-        {
-          ids.push_back(cell->GetId(k));
-        }
-      }
-      return ids;
-    };
-    Check(connectivity(oneThread->GetOutput(5)) == connectivity(closedRun->GetOutput(5)),
+    Check(Connectivity(oneThread->GetOutput(5)) == Connectivity(closedRun->GetOutput(5)),
       "the watertight final surface is the same on 1 and 2 threads");
     const double sphereVolume = 4.0 / 3.0 * 3.14159265358979323846;
     for (const auto& run : { std::make_pair("final surface", closedRun->GetOutput(5)),
@@ -436,15 +435,16 @@ int main()
                   "%.3f sigma\n",
         run.first,
         c.Triangles,
-        c.Edges,
-        c.Boundary,
-        c.Overfull,
+        c.Edges.Edges,
+        c.Edges.Boundary,
+        c.Edges.Overfull,
         c.Inward,
         c.Volume / sphereVolume,
         c.AreaRms / sigma);
       const std::string name = std::string("watertight ") + run.first;
-      Check(c.Triangles > 10000 && c.Boundary == 0, name + ": closed, no edge on a hole");
-      Check(c.Overfull <= c.Edges / 1000, name + ": at most 0.1 % of the edges non-manifold");
+      Check(c.Triangles > 10000 && c.Edges.Boundary == 0, name + ": closed, no edge on a hole");
+      Check(c.Edges.Overfull <= c.Edges.Edges / 1000,
+        name + ": at most 0.1 % of the edges non-manifold");
       Check(c.Inward <= c.Triangles / 1000, name + ": at most 0.1 % of the triangles face in");
       Check(std::abs(c.Volume / sphereVolume - 1.0) < 0.03,
         name + ": encloses the sphere's volume within 3 %");
@@ -464,17 +464,7 @@ int main()
       run->GenerateFinalSurfaceOn();
       run->SetNumberOfThreads(threads);
       run->Update();
-      std::vector<vtkIdType> connectivity;
-      vtkNew<vtkIdList> cell;
-      vtkCellArray* polys = run->GetOutput(5)->GetPolys();
-      for (polys->InitTraversal(); polys->GetNextCell(cell);)
-      {
-        for (vtkIdType k = 0; k < cell->GetNumberOfIds(); ++k)
-        {
-          connectivity.push_back(cell->GetId(k));
-        }
-      }
-      return connectivity;
+      return Connectivity(run->GetOutput(5));
     };
     const std::vector<vtkIdType> one = finalSurface(1), two = finalSurface(2);
     Check(!one.empty() && one == two && two == finalSurface(2),
