@@ -675,7 +675,11 @@ void ClassifyCells(const std::vector<Vec3>& points,
 }
 } // namespace
 
-Classification ClassifyBigBalls(const std::vector<Vec3>& points,
+namespace
+{
+/** ClassifyBigBalls, measuring the spacing unless `given` holds it. */
+Classification Classify(const std::vector<Vec3>& points,
+  std::vector<double>* given,
   const ClassifierParameters& parameters,
   const ProgressCallback& progress)
 {
@@ -697,7 +701,16 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   // spacing, not needed before the cells, takes another meanwhile (unless the
   // sparse points are to be left out: then the insertion needs it).
   std::future<std::vector<double>> spacingAhead;
-  if (spansSpace && !parameters.LeaveOutSparsePoints &&
+  if (given)
+  {
+    if (given->size() != n)
+    {
+      throw InvalidParameterError("the given neighbour spacing has " +
+        std::to_string(given->size()) + " values for " + std::to_string(n) + " points");
+    }
+    result.MeanNeighborDistance = std::move(*given);
+  }
+  else if (spansSpace && !parameters.LeaveOutSparsePoints &&
     !cgal::InsertsInParallel(n, parameters.Threads) && ResolveThreadCount(parameters.Threads) > 1)
   {
     spacingAhead = std::async(std::launch::async,
@@ -722,5 +735,21 @@ Classification ClassifyBigBalls(const std::vector<Vec3>& points,
     [&](auto& triangulation)
     { ClassifyCells(points, parameters, progress, lap, spacingAhead, triangulation, result); });
   return result;
+}
+} // namespace
+
+Classification ClassifyBigBalls(const std::vector<Vec3>& points,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress)
+{
+  return Classify(points, nullptr, parameters, progress);
+}
+
+Classification ClassifyBigBalls(const std::vector<Vec3>& points,
+  std::vector<double> meanNeighborDistance,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress)
+{
+  return Classify(points, &meanNeighborDistance, parameters, progress);
 }
 } // namespace dmls

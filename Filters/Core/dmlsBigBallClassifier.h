@@ -118,6 +118,16 @@ struct Classification
 Classification ClassifyBigBalls(const std::vector<Vec3>& points,
   const ClassifierParameters& parameters,
   const ProgressCallback& progress = {});
+/**
+ * The same with each point's mean distance to its parameters.KNeighbors
+ * nearest already measured (MeanNeighborDistances; one per point), so that a
+ * caller can use the second core while the insertion runs on one thread
+ * (below the parallel insertion's size).
+ */
+Classification ClassifyBigBalls(const std::vector<Vec3>& points,
+  std::vector<double> meanNeighborDistance,
+  const ClassifierParameters& parameters,
+  const ProgressCallback& progress = {});
 
 /** Mean distance from each point to its k nearest other points (k clipped to n-1). */
 std::vector<double> MeanNeighborDistances(const std::vector<Vec3>& points,

@@ -88,17 +88,32 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   const std::vector<Vec3>& points = result.Cloud.Points;
 
   // Below the parallel insertion's size the classification triangulates on one
-  // thread: the noise estimate, which needs only the points, runs beside it.
+  // thread: the noise estimate, which needs only the points, runs beside it,
+  // once the spacing (on all threads; the insertion leaves the sparse points
+  // out, so it goes first) has finished.
   const bool needNoise = parameters.Cocone.SparseLayerFactor > 0.0 &&
     parameters.Cocone.NoiseWidth == 0.0 && parameters.Mls.KnownNoise.Noise == 0.0;
-  std::future<NoiseEstimate> noiseAhead;
-  if (needNoise && !cgal::InsertsInParallel(points.size(), parameters.Classifier.Threads) &&
-    ResolveThreadCount(parameters.Classifier.Threads) > 1)
-  {
-    noiseAhead = std::async(std::launch::async, [&points]() { return EstimateNoise(points, 1); });
-  }
+  const bool noiseBeside = needNoise &&
+    !cgal::InsertsInParallel(points.size(), parameters.Classifier.Threads) &&
+    ResolveThreadCount(parameters.Classifier.Threads) > 1;
   auto start = std::chrono::steady_clock::now();
-  result.Balls = ClassifyBigBalls(points, parameters.Classifier, SubRange(progress, 0.0, 0.45));
+  std::future<NoiseEstimate> noiseAhead;
+  if (noiseBeside)
+  {
+    std::vector<double> spacing = MeanNeighborDistances(points,
+      parameters.Classifier.KNeighbors,
+      parameters.Classifier.Threads,
+      SubRange(progress, 0.0, 0.05));
+    const double spacingSeconds = SecondsSince(start);
+    noiseAhead = std::async(std::launch::async, [&points]() { return EstimateNoise(points, 1); });
+    result.Balls = ClassifyBigBalls(
+      points, std::move(spacing), parameters.Classifier, SubRange(progress, 0.05, 0.45));
+    result.Balls.SpacingSeconds += spacingSeconds;
+  }
+  else
+  {
+    result.Balls = ClassifyBigBalls(points, parameters.Classifier, SubRange(progress, 0.0, 0.45));
+  }
   result.Times.ClassificationSeconds = SecondsSince(start);
   Append(result.Warnings, result.Balls.Warnings);
   if (!result.Balls.Valid)

@@ -160,6 +160,42 @@ int main()
     0.9);
   Check(onABall == 0, "a point left out lies on no ball", double(onABall), 0.0);
 
+  // The spacing measured beforehand (what the pipeline does to run the noise
+  // estimate beside the insertion) gives the same balls; one of the wrong
+  // size is refused.
+  const dmls::ClassifierParameters defaults;
+  const dmls::Classification given = dmls::ClassifyBigBalls(withOutliers,
+    dmls::MeanNeighborDistances(withOutliers, defaults.KNeighbors, defaults.Threads),
+    defaults);
+  const auto sameBalls = [](const dmls::Classification& a, const dmls::Classification& b)
+  {
+    if (a.Balls.size() != b.Balls.size() || a.LeftOutCount != b.LeftOutCount ||
+      a.MeanNeighborDistance != b.MeanNeighborDistance)
+    {
+      return false;
+    }
+    for (std::size_t i = 0; i < a.Balls.size(); ++i)
+    {
+      if (a.Balls[i].Label != b.Balls[i].Label || a.Balls[i].Vertices != b.Balls[i].Vertices)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  coretest::Expect(sameBalls(given, classification),
+    "the spacing given beforehand: the same spacing, points left out and labelled balls");
+  bool refused = false;
+  try
+  {
+    dmls::ClassifyBigBalls(withOutliers, std::vector<double>(SphereSamples, 0.01), defaults);
+  }
+  catch (const dmls::InvalidParameterError& error)
+  {
+    refused = std::string(error.what()).find("20000 values for 20400 points") != std::string::npos;
+  }
+  coretest::Expect(refused, "a given spacing with one value too few per point is refused");
+
   // A plane and one point far above it: without that point the rest is flat,
   // which the warning says, and nothing is classified.
   std::vector<dmls::Vec3> plane;
