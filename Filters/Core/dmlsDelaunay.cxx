@@ -11,10 +11,17 @@
 #include <CGAL/spatial_sort.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 #endif
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
 #include <type_traits>
 #include <utility>
 
@@ -22,6 +29,137 @@ namespace dmls
 {
 namespace cgal
 {
+#ifdef CGAL_LINKED_WITH_TBB
+namespace
+{
+/**
+ * CGAL's parallel insertion of the whole range at once, with the lock grid:
+ * in chunks (to report progress between them) it took 1.2-2.3 times as long
+ * on dragon 400K (16 chunks 1.9-2.6 s, 4 chunks 1.3-1.5 s, one 1.1-1.3 s).
+ * So TBB's workers insert while this thread, which the progress callback may
+ * need (a GUI's), reports an estimate and cancels the insertion on an abort.
+ */
+void InsertInParallel(const std::vector<Point>& points,
+  const std::vector<std::size_t>& order,
+  ParallelDelaunay& triangulation,
+  int threads,
+  const ProgressCallback& progress)
+{
+  CGAL::Bbox_3 box = points.front().bbox();
+  for (const Point& p : points)
+  {
+    box += p.bbox();
+  }
+  ParallelDelaunay::Lock_data_structure locks(box, 50);
+  // The grid lives only here: detach it however the insertion ends.
+  struct Detach
+  {
+    ParallelDelaunay& Target;
+    ~Detach() { this->Target.set_lock_data_structure(nullptr); }
+  } detach{ triangulation };
+  triangulation.set_lock_data_structure(&locks);
+  std::vector<std::pair<Point, std::uint32_t>> indexed;
+  indexed.reserve(order.size());
+  for (std::size_t k : order)
+  {
+    indexed.emplace_back(points[k], static_cast<std::uint32_t>(k));
+  }
+  const auto insertAll = [&]() { triangulation.insert(indexed.begin(), indexed.end()); };
+  const int workers = ResolveThreadCount(threads);
+  // TBB keeps one worker fewer than the cores, counting on the calling thread
+  // to join; this one watches instead, so the workers get one more. A host
+  // that capped TBB's threads keeps its cap (the smallest cap wins): then this
+  // thread joins and reports nothing until the end.
+  const auto wanted = static_cast<std::size_t>(workers) + 1;
+  const tbb::global_control moreWorkers(tbb::global_control::max_allowed_parallelism, wanted);
+  if (!progress ||
+    tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism) < wanted)
+  {
+    tbb::task_arena arena(workers);
+    arena.execute(insertAll);
+    return;
+  }
+  tbb::task_arena arena(workers, 0);
+  tbb::task_group group;
+  std::mutex mutex;
+  std::condition_variable ended;
+  bool finished = false;
+  arena.execute(
+    [&]()
+    {
+      group.run(
+        [&]()
+        {
+          struct Signal
+          {
+            std::mutex& Mutex;
+            std::condition_variable& Ended;
+            bool& Finished;
+            ~Signal()
+            {
+              {
+                const std::lock_guard<std::mutex> lock(this->Mutex);
+                this->Finished = true;
+              }
+              this->Ended.notify_one();
+            }
+          } signal{ mutex, ended, finished };
+          insertAll();
+        });
+    });
+  // Progress as an estimate that approaches 1: the insertion's count of
+  // vertices cannot be read while it runs. About 2.5 us a point on a thread.
+  const double expectedSeconds = 2.5e-6 * static_cast<double>(order.size()) / workers;
+  const auto start = std::chrono::steady_clock::now();
+  bool aborted = false;
+  const auto ask = [&](double fraction)
+  {
+    if (!aborted && !progress(fraction))
+    {
+      aborted = true;
+      group.cancel();
+    }
+  };
+  try
+  {
+    ask(0.0);
+    std::unique_lock<std::mutex> lock(mutex);
+    // After an abort the group's cancelled tasks never run (nor signal): the
+    // wait below joins what still runs.
+    while (
+      !aborted && !ended.wait_for(lock, std::chrono::milliseconds(50), [&]() { return finished; }))
+    {
+      lock.unlock();
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      ask(1.0 - std::exp(-seconds / expectedSeconds));
+      lock.lock();
+    }
+  }
+  catch (...)
+  {
+    // The callback threw: the workers must not outlive what they read.
+    group.cancel();
+    try
+    {
+      arena.execute([&]() { group.wait(); });
+    }
+    catch (...)
+    {
+      // The callback's exception is the one to pass on.
+    }
+    throw;
+  }
+  // Rethrows what the insertion threw.
+  arena.execute([&]() { group.wait(); });
+  if (aborted)
+  {
+    throw AbortedError();
+  }
+}
+} // namespace
+#endif
+
 template<typename Triangulation>
 void Triangulate(const std::vector<Vec3>& points,
   Triangulation& triangulation,
@@ -35,9 +173,6 @@ void Triangulate(const std::vector<Vec3>& points,
   {
     cgalPoints.push_back(ToPoint(p));
   }
-  // Insert along a spatial sort, one point at a time with the previous cell as
-  // hint (what the range insert does), so that progress and abort can be
-  // honoured inside the longest step of the method.
   std::vector<std::size_t> order;
   order.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -47,49 +182,21 @@ void Triangulate(const std::vector<Vec3>& points,
       order.push_back(i);
     }
   }
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr (std::is_same_v<Triangulation, ParallelDelaunay>)
+  {
+    // CGAL's range insertion sorts the points itself.
+    InsertInParallel(cgalPoints, order, triangulation, threads, progress);
+    return;
+  }
+#endif
+  // Insert along a spatial sort, one point at a time with the previous cell as
+  // hint (what the range insert does), so that progress and abort can be
+  // honoured inside the longest step of the method.
   using Traits =
     CGAL::Spatial_sort_traits_adapter_3<Kernel, CGAL::Pointer_property_map<Point>::const_type>;
   const std::vector<Point>& sorted = cgalPoints;
   CGAL::spatial_sort(order.begin(), order.end(), Traits(CGAL::make_property_map(sorted)));
-#ifdef CGAL_LINKED_WITH_TBB
-  if constexpr (std::is_same_v<Triangulation, ParallelDelaunay>)
-  {
-    CGAL::Bbox_3 box = cgalPoints.front().bbox();
-    for (const Point& p : cgalPoints)
-    {
-      box += p.bbox();
-    }
-    typename Triangulation::Lock_data_structure locks(box, 50);
-    // The grid lives only here: detach it however the insertion ends.
-    struct Detach
-    {
-      Triangulation& Target;
-      ~Detach() { this->Target.set_lock_data_structure(nullptr); }
-    } detach{ triangulation };
-    triangulation.set_lock_data_structure(&locks);
-    tbb::task_arena arena(ResolveThreadCount(threads));
-    // Chunks of the spatial order (rounds of growing size over the whole
-    // box), each inserted by CGAL's parallel range insertion: progress and
-    // abort between chunks.
-    constexpr std::size_t chunks = 16;
-    std::vector<std::pair<Point, std::uint32_t>> chunk;
-    for (std::size_t c = 0; c < chunks; ++c)
-    {
-      const std::size_t begin = order.size() * c / chunks, end = order.size() * (c + 1) / chunks;
-      chunk.clear();
-      for (std::size_t k = begin; k < end; ++k)
-      {
-        chunk.emplace_back(cgalPoints[order[k]], static_cast<std::uint32_t>(order[k]));
-      }
-      arena.execute([&] { triangulation.insert(chunk.begin(), chunk.end()); });
-      if (progress && !progress(static_cast<double>(end) / order.size()))
-      {
-        throw AbortedError();
-      }
-    }
-    return;
-  }
-#endif
   (void)threads;
   typename Triangulation::Cell_handle hint;
   for (std::size_t k = 0; k < order.size(); ++k)

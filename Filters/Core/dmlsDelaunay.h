@@ -45,11 +45,12 @@ using Point = Kernel::Point_3;
 
 /**
  * From this many points on, the parallel insertion beats one thread on two
- * cores (dragon at σ = 0.5 %: 400K 1.8 s against 1.55 s alone, 1M 4.1-4.5 s
- * against 4.9-5.3 s); below it the concurrent containers' overhead costs more
- * than the second core brings.
+ * cores in the whole pipeline (dragon at σ = 0.5 %, medians of interleaved
+ * runs: 100K 1.30 s against 1.40 s, 400K 5.2 against 5.6 s; 70K even, 50K
+ * 0.78 against 0.74 s): the concurrent containers cost the later stages
+ * some time, and one thread leaves the other free for the noise estimate.
  */
-constexpr std::size_t ParallelInsertionFrom = 600000;
+constexpr std::size_t ParallelInsertionFrom = 80000;
 
 /**
  * Whether WithTriangulation inserts `count` points on several threads; when it
@@ -90,10 +91,10 @@ void WithTriangulation(std::size_t count, int threads, Body&& body)
 
 /**
  * Triangulate `points` (vertex info = point index), in parallel when the
- * triangulation is a ParallelDelaunay, reporting progress in [0,1] every few
- * thousand insertions (after each sixteenth in parallel); throws AbortedError
- * when asked to stop. Points whose entry in `leaveOut` is nonzero are not
- * inserted (nullptr: every point is).
+ * triangulation is a ParallelDelaunay, reporting progress in [0,1] on the
+ * calling thread every few thousand insertions (in parallel an estimate from
+ * the time, every 50 ms); throws AbortedError when asked to stop. Points whose entry in `leaveOut`
+ * is nonzero are not inserted (nullptr: every point is).
  */
 template<typename Triangulation>
 void Triangulate(const std::vector<Vec3>& points,

@@ -19,8 +19,13 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 
 namespace
 {
@@ -311,10 +316,11 @@ void TestParallelBuild(std::mt19937_64& random)
 /** The canonical cells of the Delaunay of `points`, built in a `Triangulation`. */
 template<typename Triangulation>
 std::vector<std::array<std::uint32_t, 4>> CanonicalCells(const std::vector<dmls::Vec3>& points,
-  int threads)
+  int threads,
+  const dmls::ProgressCallback& progress = {})
 {
   Triangulation triangulation;
-  dmls::cgal::Triangulate(points, triangulation, threads);
+  dmls::cgal::Triangulate(points, triangulation, threads, progress);
   std::vector<std::array<std::uint32_t, 4>> cells;
   dmls::cgal::NumberFiniteCells(triangulation, threads, &cells);
   return cells;
@@ -339,6 +345,48 @@ void TestTriangulations(std::mt19937_64& random)
     Expect(!sequential.empty() && sequential == parallel,
       std::string("parallel Delaunay insertion gives the sequential cells (") +
         (points == &grid ? "27K grid" : "30K random") + ")");
+  }
+
+  // With a progress callback TBB's workers insert while the calling thread
+  // reports and watches for an abort.
+  const auto sequential = CanonicalCells<dmls::cgal::SequentialDelaunay>(scattered, 1);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::vector<double> reported;
+  bool onCaller = true;
+  const dmls::ProgressCallback record = [&](double fraction)
+  {
+    onCaller = onCaller && std::this_thread::get_id() == caller;
+    reported.push_back(fraction);
+    return true;
+  };
+  Expect(CanonicalCells<dmls::cgal::ParallelDelaunay>(scattered, 2, record) == sequential,
+    "parallel insertion with progress gives the sequential cells");
+  Expect(!reported.empty() && onCaller && std::is_sorted(reported.begin(), reported.end()) &&
+      reported.front() >= 0.0 && reported.back() <= 1.0,
+    "parallel insertion reports rising progress in [0, 1] on the calling thread (" +
+      std::to_string(reported.size()) + " reports)");
+  bool aborted = false;
+  std::size_t insertedBeforeAbort = 0;
+  {
+    dmls::cgal::ParallelDelaunay triangulation;
+    try
+    {
+      dmls::cgal::Triangulate(scattered, triangulation, 2, [](double) { return false; });
+    }
+    catch (const dmls::AbortedError&)
+    {
+      aborted = true;
+    }
+    insertedBeforeAbort = triangulation.number_of_vertices();
+  }
+  Expect(aborted && insertedBeforeAbort < scattered.size(),
+    "an abort stops the parallel insertion (" + std::to_string(insertedBeforeAbort) + " of " +
+      std::to_string(scattered.size()) + " points inserted)");
+  {
+    // A host that caps TBB at one thread: the caller joins instead of watching.
+    const tbb::global_control cap(tbb::global_control::max_allowed_parallelism, 1);
+    Expect(CanonicalCells<dmls::cgal::ParallelDelaunay>(scattered, 2, record) == sequential,
+      "parallel insertion under a host's cap of one TBB thread gives the sequential cells");
   }
 #else
   (void)random;
