@@ -699,9 +699,9 @@ const std::vector<Group>& Groups()
         { "--threads",
           nullptr,
           "N",
-          "threads for the per-point stages and (from 600,000 points) the Delaunay "
-          "insertion, 0 uses every core; below 600,000 points the neighbour spacing and "
-          "the noise estimate run beside the insertion's one thread",
+          "threads for the per-point stages and (from 80,000 points) the Delaunay "
+          "insertion, 0 uses every core; below 80,000 points the noise estimate runs "
+          "beside the insertion's one thread",
           "NumberOfThreads",
           [](Filter* f) { return std::to_string(f->GetNumberOfThreads()); },
           [](const std::string& o, const std::string& v, Filter* f, Settings&)

@@ -550,11 +550,11 @@ public:
 
   ///@{
   /**
-   * Threads for the per-point stages and (with TBB, from 600,000 points) the
-   * Delaunay insertion; 0 (default) uses every core. Below 600,000 points the
+   * Threads for the per-point stages and (with TBB, from 80,000 points) the
+   * Delaunay insertion; 0 (default) uses every core. Below 80,000 points the
    * insertion runs on one thread while the noise estimate runs on a second
-   * (and the neighbour spacing too when LeaveOutSparsePoints is off; on, the
-   * insertion needs it first). The result does not depend on it.
+   * (the neighbour spacing goes before, on every thread). The result does not
+   * depend on it.
    */
   vtkSetMacro(NumberOfThreads, int);
   vtkGetMacro(NumberOfThreads, int);

@@ -212,7 +212,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Threads for the per-point stages and, from 600,000 points, the Delaunay insertion (0 = every core, default). Below 600,000 points the insertion runs on one thread while the noise estimate runs on a second (and the neighbour spacing too when LeaveOutSparsePoints is off; on, the insertion needs it first). The result does not depend on it.</Documentation>
+        <Documentation>Threads for the per-point stages and, from 80,000 points, the Delaunay insertion (0 = every core, default). Below 80,000 points the insertion runs on one thread while the noise estimate runs on a second (the neighbour spacing goes before, on every thread). The result does not depend on it.</Documentation>
       </IntVectorProperty>
 
       <PropertyGroup label="Big Delaunay Balls">
