@@ -34,10 +34,11 @@ namespace
 {
 /**
  * CGAL's parallel insertion of the whole range at once, with the lock grid:
- * in chunks (to report progress between them) it took 1.2-2.3 times as long
- * on dragon 400K (16 chunks 1.9-2.6 s, 4 chunks 1.3-1.5 s, one 1.1-1.3 s).
- * So TBB's workers insert while this thread, which the progress callback may
- * need (a GUI's), reports an estimate and cancels the insertion on an abort.
+ * in chunks (to report progress between them) it took longer, on dragon 400K
+ * 16 chunks 1.9-2.6 s (4 chunks 1.3-1.5 s) against one call's 1.1-1.3 s one
+ * day, 1.9-2.4 against 1.6-2.1 s on a slower one. So TBB's workers insert
+ * while this thread, which the progress callback may need (a GUI's), reports
+ * an estimate and cancels the insertion on an abort.
  */
 void InsertInParallel(const std::vector<Point>& points,
   const std::vector<std::size_t>& order,

@@ -46,8 +46,9 @@ using Point = Kernel::Point_3;
 /**
  * From this many points on, the parallel insertion beats one thread on two
  * cores in the whole pipeline (dragon at σ = 0.5 %, medians of interleaved
- * runs: 100K 1.30 s against 1.40 s, 400K 5.2 against 5.6 s; 70K even, 50K
- * 0.78 against 0.74 s): the concurrent containers cost the later stages
+ * runs: 100K 1.30 s against 1.40 s, 400K 5.2 against 5.6 s, on a slower
+ * day 2.02 against 2.15 s and 8.5 against 9.5 s; 70K even, 50K 0.78 against
+ * 0.74 s): the concurrent containers cost the later stages
  * some time, and one thread leaves the other free for the noise estimate.
  */
 constexpr std::size_t ParallelInsertionFrom = 80000;
@@ -93,8 +94,9 @@ void WithTriangulation(std::size_t count, int threads, Body&& body)
  * Triangulate `points` (vertex info = point index), in parallel when the
  * triangulation is a ParallelDelaunay, reporting progress in [0,1] on the
  * calling thread every few thousand insertions (in parallel an estimate from
- * the time, every 50 ms); throws AbortedError when asked to stop. Points whose entry in `leaveOut`
- * is nonzero are not inserted (nullptr: every point is).
+ * the time, every 50 ms); throws AbortedError when asked to stop. Points
+ * whose entry in `leaveOut` is nonzero are not inserted (nullptr: every
+ * point is).
  */
 template<typename Triangulation>
 void Triangulate(const std::vector<Vec3>& points,
