@@ -109,8 +109,10 @@ void InsertInParallel(const std::vector<Point>& points,
         });
     });
   // Progress as an estimate that approaches 1: the insertion's count of
-  // vertices cannot be read while it runs. About 2.5 us a point on a thread.
-  const double expectedSeconds = 2.5e-6 * static_cast<double>(order.size()) / workers;
+  // vertices cannot be read while it runs. Two workers took 5-11 us a point
+  // each (dragon 100K-1M); the time constant of half of 8 us leaves the bar
+  // at about 0.85 when the insertion ends, neither stalling long nor jumping.
+  const double expectedSeconds = 4e-6 * static_cast<double>(order.size()) / workers;
   const auto start = std::chrono::steady_clock::now();
   bool aborted = false;
   const auto ask = [&](double fraction)
