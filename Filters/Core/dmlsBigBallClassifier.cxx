@@ -698,8 +698,9 @@ Classification Classify(const std::vector<Vec3>& points,
   result.InsideDirection.assign(n, Vec3{ 0.0, 0.0, 0.0 });
   const bool spansSpace = n >= 5 && AffineDimension(points) >= 3;
   // One thread inserts the points below the parallel insertion's size; the
-  // spacing, not needed before the cells, takes another meanwhile (unless the
-  // sparse points are to be left out: then the insertion needs it).
+  // spacing, unless given, not needed before the cells, takes another
+  // meanwhile (unless the sparse points are to be left out: then the insertion
+  // needs it).
   std::future<std::vector<double>> spacingAhead;
   if (given)
   {

@@ -88,9 +88,9 @@ SmoothingResult SmoothPointCloud(const double* xyz,
   const std::vector<Vec3>& points = result.Cloud.Points;
 
   // Below the parallel insertion's size the classification triangulates on one
-  // thread: the noise estimate, which needs only the points, runs beside it,
-  // once the spacing (on all threads; the insertion leaves the sparse points
-  // out, so it goes first) has finished.
+  // thread: the noise estimate, which needs only the points, runs beside it.
+  // The spacing, which the insertion needs to leave the sparse points out,
+  // goes first on every thread, so that the two do not compete.
   const bool needNoise = parameters.Cocone.SparseLayerFactor > 0.0 &&
     parameters.Cocone.NoiseWidth == 0.0 && parameters.Mls.KnownNoise.Noise == 0.0;
   const bool noiseBeside = needNoise &&

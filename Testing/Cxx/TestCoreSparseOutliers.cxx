@@ -194,7 +194,7 @@ int main()
   {
     refused = std::string(error.what()).find("20000 values for 20400 points") != std::string::npos;
   }
-  coretest::Expect(refused, "a given spacing with one value too few per point is refused");
+  coretest::Expect(refused, "a given spacing with fewer values than points is refused");
 
   // A plane and one point far above it: without that point the rest is flat,
   // which the warning says, and nothing is classified.
