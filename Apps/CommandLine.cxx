@@ -633,6 +633,20 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
             f->SetMaximumMoveNoiseWidths(x);
           } },
+        { "--isolated-move-noise-widths",
+          nullptr,
+          "F",
+          "drop, as an outlier, a kept point that its fit moves farther than F local noise "
+          "widths and whose 5-nearest spacing exceeds 1.25 times that of every other point of "
+          "its spread (a scattered outlier near the surface); 0 = off",
+          "IsolatedMoveNoiseWidths",
+          [](Filter* f) { return Shown(f->GetIsolatedMoveNoiseWidths()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
+            f->SetIsolatedMoveNoiseWidths(x);
+          } },
         { "--over-surface-votes",
           nullptr,
           "N",

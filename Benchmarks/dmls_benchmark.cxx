@@ -114,6 +114,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "spreadnoise", [](auto& q, double x) { q.Mls.SpreadSizeNoiseFactor = x; } },
       { "residualnoise", [](auto& q, double x) { q.Mls.MaximumResidualNoiseWidths = x; } },
       { "movenoise", [](auto& q, double x) { q.Mls.MaximumMoveNoiseWidths = x; } },
+      { "isolatedmove", [](auto& q, double x) { q.Mls.IsolatedMoveNoiseWidths = x; } },
       { "oversurface", [](auto& q, double x) { q.Mls.OverSurfaceVotes = static_cast<int>(x); } },
       { "layerprobe", [](auto& q, double x) { q.Mls.LayerProbeVotes = static_cast<int>(x); } },
       { "keepnoise", [](auto& q, double x) { q.Mls.KeepNoiseWidths = x; } },

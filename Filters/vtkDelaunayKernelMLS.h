@@ -15,13 +15,14 @@
  * KeepNoiseWidths noise widths) are outliers (KeepRule), and so are points
  * their fit moves, or that lie over the tangent planes of their three nearest
  * surface vertices, farther than MaximumMoveNoiseWidths noise widths, or that
- * lay as far, but not three times as far, outside the oriented tangent planes
- * of OverSurfaceVotes of their 16 nearest surface vertices, or a few widths off LayerProbeVotes
- * vertices of a denser sheet along their normal or the vertices'. Each kept point is projected onto
- * a plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its spread: its 1-ring
- * (ONE_RING) or the kept points within its spread radius (BALL, default). NumberOfPasses Jacobi
- * passes are made. Normals are oriented outward when input 0 carries the classifier's
- * `InsideDirection` array.
+ * their fit moves IsolatedMoveNoiseWidths local widths while sparser than
+ * their whole spread, or that lay as far, but not three times as far, outside the oriented tangent
+ * planes of OverSurfaceVotes of their 16 nearest surface vertices, or a few widths off
+ * LayerProbeVotes vertices of a denser sheet along their normal or the vertices'. Each kept point
+ * is projected onto a plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its
+ * spread: its 1-ring (ONE_RING) or the kept points within its spread radius (BALL, default).
+ * NumberOfPasses Jacobi passes are made. Normals are oriented outward when input 0 carries the
+ * classifier's `InsideDirection` array.
  *
  * Output ports: 0 "Smoothed Points" (as vtkDelaunayMLSSmoothing port 0),
  * 1 "Smoothed Surface" (input 1's connectivity, smoothed vertices),
@@ -185,6 +186,20 @@ public:
 
   ///@{
   /**
+   * Drop, too, a kept point (to the outliers output) that its fit moves
+   * farther than this many local noise widths and that is isolated: its mean
+   * distance to its 5 nearest points exceeds 1.25 times that of every other
+   * point of its spread (default 3.5; 0 = off, the paper). A scattered outlier
+   * a few noise widths off the surface can stay under the move test's limit,
+   * whose noise curvature inflates, and its fit lands it on the surface; a
+   * sample from the noise band's tail has spread mates nearly as sparse.
+   */
+  vtkSetClampMacro(IsolatedMoveNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(IsolatedMoveNoiseWidths, double);
+  ///@}
+
+  ///@{
+  /**
    * Drop a kept point (to the outliers output) whose input position lies
    * between MaximumMoveNoiseWidths and three times as many local noise widths
    * (read over fewer neighbours than the move test's, so curvature inflates
@@ -296,6 +311,7 @@ protected:
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
+  double IsolatedMoveNoiseWidths = 3.5;
   int OverSurfaceVotes = 4;
   int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;

@@ -155,6 +155,7 @@ dmls::MlsParameters MlsParametersOf(Filter& filter)
   parameters.SpreadSizeNoiseFactor = filter.GetSpreadSizeNoiseFactor();
   parameters.KeepNoiseWidths = filter.GetKeepNoiseWidths();
   parameters.MaximumMoveNoiseWidths = filter.GetMaximumMoveNoiseWidths();
+  parameters.IsolatedMoveNoiseWidths = filter.GetIsolatedMoveNoiseWidths();
   parameters.OverSurfaceVotes = filter.GetOverSurfaceVotes();
   parameters.LayerProbeVotes = filter.GetLayerProbeVotes();
   parameters.MaximumResidualNoiseWidths = filter.GetMaximumResidualNoiseWidths();
@@ -188,6 +189,7 @@ void PrintMlsProperties(ostream& os, vtkIndent indent, Filter& filter)
   os << indent << "SpreadSizeNoiseFactor: " << filter.GetSpreadSizeNoiseFactor() << "\n";
   os << indent << "KeepNoiseWidths: " << filter.GetKeepNoiseWidths() << "\n";
   os << indent << "MaximumMoveNoiseWidths: " << filter.GetMaximumMoveNoiseWidths() << "\n";
+  os << indent << "IsolatedMoveNoiseWidths: " << filter.GetIsolatedMoveNoiseWidths() << "\n";
   os << indent << "OverSurfaceVotes: " << filter.GetOverSurfaceVotes() << "\n";
   os << indent << "LayerProbeVotes: " << filter.GetLayerProbeVotes() << "\n";
   os << indent << "MaximumResidualNoiseWidths: " << filter.GetMaximumResidualNoiseWidths() << "\n";

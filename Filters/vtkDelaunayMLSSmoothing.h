@@ -23,12 +23,12 @@
  *    point is projected onto a plane + quadratic fitted to its spread with a
  *    0/1 (Delaunay) kernel; a point that its fit moves, or that lies over the
  *    tangent planes of its three nearest surface vertices, farther than
- *    MaximumMoveNoiseWidths noise widths is an outlier too, and so is one
- *    that lay that far outside the oriented tangent planes of OverSurfaceVotes
- *    of its 16 nearest surface vertices, but not three times as far (a group
- *    floating over the surface), or as far off LayerProbeVotes vertices of a
- *    denser sheet along its normal or theirs (a group that is a sheet of its
- *    own).
+ *    MaximumMoveNoiseWidths noise widths is an outlier too, as is one moved
+ *    IsolatedMoveNoiseWidths local widths that is sparser than its whole
+ *    spread (a scattered outlier), and one that lay that far outside the oriented tangent planes of
+ * OverSurfaceVotes of its 16 nearest surface vertices, but not three times as far (a group floating
+ * over the surface), or as far off LayerProbeVotes vertices of a denser sheet along its normal or
+ * theirs (a group that is a sheet of its own).
  *
  * The triangulation of the points is built once.
  *
@@ -434,6 +434,20 @@ public:
 
   ///@{
   /**
+   * Drop, too, a kept point (to the outliers output) that its fit moves
+   * farther than this many local noise widths and that is isolated: its mean
+   * distance to its 5 nearest points exceeds 1.25 times that of every other
+   * point of its spread (default 3.5; 0 = off, the paper). A scattered outlier
+   * a few noise widths off the surface can stay under the move test's limit,
+   * whose noise curvature inflates, and its fit lands it on the surface; a
+   * sample from the noise band's tail has spread mates nearly as sparse.
+   */
+  vtkSetClampMacro(IsolatedMoveNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(IsolatedMoveNoiseWidths, double);
+  ///@}
+
+  ///@{
+  /**
    * Drop a kept point (to the outliers output) whose input position lies
    * between MaximumMoveNoiseWidths and three times as many local noise widths
    * (read over fewer neighbours than the move test's, so curvature inflates
@@ -613,6 +627,7 @@ protected:
   double SpreadSizeNoiseFactor = 20.0;
   double KeepNoiseWidths = 4.0;
   double MaximumMoveNoiseWidths = 4.0;
+  double IsolatedMoveNoiseWidths = 3.5;
   int OverSurfaceVotes = 4;
   int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "dmlsKernelMLS.h"
 
+#include "dmlsBigBallClassifier.h"
 #include "dmlsFloatingPoints.h"
 #include "dmlsKdTree.h"
 #include "dmlsLocalFit.h"
@@ -77,6 +78,25 @@ double BoxDiagonal(const std::vector<Vec3>& points)
     }
   }
   return Distance(low, high);
+}
+
+/**
+ * Whether point i's spacing exceeds MlsParameters::IsolatedSpacingRatio times
+ * that of every other point of its spread (false for a spread of itself alone).
+ */
+bool SparserThanItsSpread(std::uint32_t i,
+  const std::vector<std::uint32_t>& spread,
+  const std::vector<double>& spacing)
+{
+  double sparsest = -1.0;
+  for (std::uint32_t j : spread)
+  {
+    if (j != i)
+    {
+      sparsest = std::max(sparsest, spacing[j]);
+    }
+  }
+  return sparsest >= 0.0 && spacing[i] > MlsParameters::IsolatedSpacingRatio * sparsest;
 }
 
 /**
@@ -327,8 +347,8 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
   this->ResidualTest = parameters.MaximumResidualNoiseWidths > 0.0 && parameters.Passes >= 2;
   const bool residualTest = this->ResidualTest;
   if (capFollowsNoise || parameters.KeepNoiseWidths > 0.0 ||
-    parameters.MaximumMoveNoiseWidths > 0.0 || residualTest ||
-    (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
+    parameters.MaximumMoveNoiseWidths > 0.0 || parameters.IsolatedMoveNoiseWidths > 0.0 ||
+    residualTest || (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
   {
     noise = parameters.KnownNoise.Noise > 0.0 ? parameters.KnownNoise
                                               : EstimateNoise(points, parameters.Threads);
@@ -710,6 +730,13 @@ void DelaunayKernelRun::RemoveFailedPoints()
   // 5-10 noise widths off hides under the larger one.
   const double overSurfaceLimit =
     parameters.MaximumMoveNoiseWidths * (noise.LocalNoise > 0.0 ? noise.LocalNoise : noise.Noise);
+  // The isolated-move test reads the whole cloud's 5-nearest spacing.
+  const double isolatedLimit = parameters.IsolatedMoveNoiseWidths * noise.LocalNoise;
+  const bool isolatedTest = isolatedLimit > 0.0;
+  std::vector<double> measuredSpacing;
+  const std::vector<double>* spacing = isolatedTest
+    ? &dmls::CloudSpacing(points, cloudSpacing, parameters.Threads, measuredSpacing)
+    : nullptr;
   const bool sideTests = this->OrientForSideTests();
   const bool overSurfaceTest = sideTests && parameters.OverSurfaceVotes > 0;
   const bool layerProbe = sideTests && parameters.LayerProbeVotes > 0;
@@ -772,11 +799,17 @@ void DelaunayKernelRun::RemoveFailedPoints()
               });
           }
         }
-        const bool overSurface = !movedTooFar && sides.FloatsOverSurface(i, scratch);
+        // Moved less far, but sparser than every point its fit used: a
+        // scattered outlier, not a sample from the band's tail.
+        const bool isolatedMover = !movedTooFar && isolatedTest &&
+          SquaredDistance(current[i], points[i]) > isolatedLimit * isolatedLimit &&
+          SparserThanItsSpread(i, spreads[k], *spacing);
+        const bool failedMoveTests = movedTooFar || isolatedMover;
+        const bool overSurface = !failedMoveTests && sides.FloatsOverSurface(i, scratch);
         const bool besideDenserSheet =
-          !movedTooFar && !overSurface && sides.BesideDenserSheet(k, scratch);
+          !failedMoveTests && !overSurface && sides.BesideDenserSheet(k, scratch);
         removed[k] =
-          offItsFit || inThickLayer || movedTooFar || overSurface || besideDenserSheet ? 1 : 0;
+          offItsFit || inThickLayer || failedMoveTests || overSurface || besideDenserSheet ? 1 : 0;
       }
     },
     {});

@@ -46,6 +46,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("MaximumMoveNoiseWidths must lie in [0, 100]");
   }
+  if (!(this->IsolatedMoveNoiseWidths >= 0.0 && this->IsolatedMoveNoiseWidths <= 100.0))
+  {
+    throw InvalidParameterError("IsolatedMoveNoiseWidths must lie in [0, 100]");
+  }
   if (this->OverSurfaceVotes < 0 || this->OverSurfaceVotes > OverSurfaceNeighbors)
   {
     throw InvalidParameterError("OverSurfaceVotes must lie in [0, 16]");

@@ -127,6 +127,18 @@ struct MlsParameters
    */
   double MaximumMoveNoiseWidths = 4.0;
   /**
+   * Drop, too, a kept point that its fit moves farther than this many local
+   * noise widths (NoiseEstimate::LocalNoise) and that is isolated: its
+   * 5-nearest spacing exceeds IsolatedSpacingRatio times that of every other
+   * point of its spread (0 = off, the paper). A scattered outlier a few noise
+   * widths off the surface lies under the move test's limit where curvature
+   * inflates the 128-point noise, and its fit lands it on the surface; a
+   * sample that far out in a band thick against the spacing has sparse spread
+   * mates, which a sample in a thin band does not need. Measured in the README.
+   */
+  double IsolatedMoveNoiseWidths = 3.5;
+  static constexpr double IsolatedSpacingRatio = 1.25;
+  /**
    * Drop a kept point whose input position lies more than
    * MaximumMoveNoiseWidths local noise widths (NoiseEstimate::LocalNoise,
    * which curvature inflates less), but less than OverSurfaceHeightRange

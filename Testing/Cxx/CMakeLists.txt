@@ -22,6 +22,9 @@ add_test(NAME core.noise_estimate COMMAND TestCoreNoiseEstimate)
 add_executable(TestCoreSparseOutliers TestCoreSparseOutliers.cxx)
 target_link_libraries(TestCoreSparseOutliers PRIVATE DelaunayMLSCore)
 add_test(NAME core.sparse_outliers COMMAND TestCoreSparseOutliers)
+add_executable(TestCoreIsolatedMovers TestCoreIsolatedMovers.cxx)
+target_link_libraries(TestCoreIsolatedMovers PRIVATE DelaunayMLSCore)
+add_test(NAME core.isolated_movers COMMAND TestCoreIsolatedMovers)
 
 # Tests of the VTK filters.
 foreach (_dmls_test TestFilters TestDegenerateInputs)

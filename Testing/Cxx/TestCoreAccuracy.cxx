@@ -279,13 +279,29 @@ void CheckModel(const std::string& folder, const std::string& model)
   Check(o.TrueLost <= 0.005, model + ": 2 % uniform outliers, true points lost", o.TrueLost, 0.005);
   // Measured: 3.7 % / 0.7 % (4.3 % / 1.2 % before the polar pairs skipped outliers).
   Check(o.Inward <= 0.05, model + ": 2 % uniform outliers, normals inward", o.Inward, 0.05);
-  // The same without the move test: the outliers it drops lie past 4 noise
-  // widths of the fitted surface, where samples do not.
-  const Measure u =
-    RunDelaunayMLS(truth, outliers, WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0));
-  PrintComparison(model + ": uniform outliers, move test", o, u);
-  // Measured: 0.73x / 0.74x (triceratops / bunny00).
+  // The isolated-move test: a scattered outlier a few noise widths out, under
+  // the move test's limit, that is sparser than every point of its spread.
+  const Measure notIsolated =
+    RunDelaunayMLS(truth, outliers, WithMls(&dmls::MlsParameters::IsolatedMoveNoiseWidths, 0.0));
+  PrintComparison(model + ": uniform outliers, isolated-move test", o, notIsolated);
+  // Measured: 0.91x / 0.77x (triceratops / bunny00), true points lost 0.03 /
+  // 0.02 % more.
   CheckRelative(o.UniformSurviving,
+    notIsolated.UniformSurviving,
+    0.95,
+    model + ": uniform surviving, isolated-move test / without");
+  Check(o.TrueLost <= notIsolated.TrueLost + 0.001,
+    model + ": uniform outliers, true points lost, isolated-move test - without",
+    o.TrueLost - notIsolated.TrueLost,
+    0.001);
+  // Without the move test as well: the outliers it drops lie past 4 noise
+  // widths of the fitted surface, where samples do not.
+  dmls::PipelineParameters neither = WithMls(&dmls::MlsParameters::MaximumMoveNoiseWidths, 0.0);
+  neither.Mls.IsolatedMoveNoiseWidths = 0.0;
+  const Measure u = RunDelaunayMLS(truth, outliers, neither);
+  PrintComparison(model + ": uniform outliers, move test (no isolated-move test)", notIsolated, u);
+  // Measured: 0.73x / 0.74x (triceratops / bunny00).
+  CheckRelative(notIsolated.UniformSurviving,
     u.UniformSurviving,
     0.88,
     model + ": uniform surviving, move test / without");
@@ -418,24 +434,25 @@ void CheckLargerClouds(const std::string& folder)
     // about two spacings): the noise band's tails reach past the spread radius
     // of their surface vertex. The keep margin of a few estimated noise widths
     // holds them; the spread radius alone (the paper) loses them. Measured:
-    // 0.16 % lost with the margin, 0.34 % without; ratio 0.446 / 0.443 (the
+    // 0.11 % lost with the margin, 0.24 % without; ratio 0.451 / 0.449 (the
     // kept tails are the input's worst points).
     const dmlsbench::GroundTruth truth(folder + "/elephant.off");
     dmlsbench::CaseSpec spec = Spec(60000, 0.01, 3);
     const dmlsbench::NoisyCase thick = truth.Make(spec);
-    // The over-surface test and the layer probe are off in both: they remove
-    // tails of their own here.
+    // The over-surface test, the layer probe and the isolated-move test are
+    // off in both: they remove tails of their own here.
     dmls::PipelineParameters withMargin = Parameters(0),
                              withoutMargin = Parameters(0, false, false);
     withMargin.Mls.OverSurfaceVotes = withoutMargin.Mls.OverSurfaceVotes = 0;
     withMargin.Mls.LayerProbeVotes = withoutMargin.Mls.LayerProbeVotes = 0;
+    withMargin.Mls.IsolatedMoveNoiseWidths = withoutMargin.Mls.IsolatedMoveNoiseWidths = 0.0;
     const Measure margin = RunDelaunayMLS(truth, thick, withMargin);
     const Measure bare = RunDelaunayMLS(truth, thick, withoutMargin);
     const Measure defaults = RunDelaunayMLS(truth, thick, Parameters(0));
     std::printf("elephant 60K, sigma 1 %%, defaults: true points lost %.4f, ratio %.3f\n",
       defaults.TrueLost,
       defaults.Ratio);
-    // Measured: 0.23 % (0.46 % before the sparse-layer test read the whole
+    // Measured: 0.26 % (0.46 % before the sparse-layer test read the whole
     // cloud's spacing).
     Check(defaults.TrueLost <= 0.006,
       "elephant 60K sigma 1 %: true points lost, defaults",

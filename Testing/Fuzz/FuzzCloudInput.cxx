@@ -211,6 +211,7 @@ dmls::PipelineParameters MakeParameters(ByteReader& input, int& secondThreads)
   mls.SpreadSizeNoiseFactor = (c & 8) ? 0.0 : 20.0;
   mls.KeepNoiseWidths = (c & 64) ? 0.0 : 4.0;
   mls.MaximumMoveNoiseWidths = ((a ^ b) & 8) ? 0.0 : 4.0;
+  mls.IsolatedMoveNoiseWidths = ((a ^ c) & 8) ? 0.0 : 3.0;
   mls.MaximumResidualNoiseWidths = ((a ^ b) & 16) ? 1.1 : 0.0;
   mls.MinimumSpreadSize = (c & 4) ? 0 : std::min(mls.MaximumSpreadSize, 20);
   mls.RadiusClamp = (b & 32) ? 2.0 : 0.0;

@@ -179,6 +179,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetSpreadSizeNoiseFactor(parameters.Mls.SpreadSizeNoiseFactor);
   filter->SetKeepNoiseWidths(parameters.Mls.KeepNoiseWidths);
   filter->SetMaximumMoveNoiseWidths(parameters.Mls.MaximumMoveNoiseWidths);
+  filter->SetIsolatedMoveNoiseWidths(parameters.Mls.IsolatedMoveNoiseWidths);
   filter->SetMaximumResidualNoiseWidths(parameters.Mls.MaximumResidualNoiseWidths);
   filter->SetMinimumSpreadSize(parameters.Mls.MinimumSpreadSize);
   filter->SetRemoveFloatingPoints(parameters.Mls.RemoveFloatingPoints);
