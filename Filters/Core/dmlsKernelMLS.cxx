@@ -730,7 +730,8 @@ void DelaunayKernelRun::RemoveFailedPoints()
   // 5-10 noise widths off hides under the larger one.
   const double overSurfaceLimit =
     parameters.MaximumMoveNoiseWidths * (noise.LocalNoise > 0.0 ? noise.LocalNoise : noise.Noise);
-  // The isolated-move test reads the whole cloud's 5-nearest spacing.
+  // The isolated-move test reads the whole cloud's 5-nearest spacing (measured
+  // here when not given, then shared with the layer probe).
   const double isolatedLimit = parameters.IsolatedMoveNoiseWidths * noise.LocalNoise;
   const bool isolatedTest = isolatedLimit > 0.0;
   std::vector<double> measuredSpacing;
@@ -756,7 +757,7 @@ void DelaunayKernelRun::RemoveFailedPoints()
     keptIndices,
     keptTree,
     spreads,
-    cloudSpacing };
+    spacing ? *spacing : cloudSpacing };
   const SideTests sides(sideInput, parameters, overSurfaceLimit, overSurfaceTest, layerProbe);
   std::vector<std::uint8_t> removed(keptIndices.size(), 0);
   ParallelFor(keptIndices.size(),

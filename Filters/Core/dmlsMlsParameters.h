@@ -132,9 +132,10 @@ struct MlsParameters
    * 5-nearest spacing exceeds IsolatedSpacingRatio times that of every other
    * point of its spread (0 = off, the paper). A scattered outlier a few noise
    * widths off the surface lies under the move test's limit where curvature
-   * inflates the 128-point noise, and its fit lands it on the surface; a
-   * sample that far out in a band thick against the spacing has sparse spread
-   * mates, which a sample in a thin band does not need. Measured in the README.
+   * inflates the 128-point noise, and its fit lands it on the surface. A
+   * sample of the noise band's tail is not so isolated: over a thin band it
+   * lies within the spacing of its neighbours, and in a thick one its spread
+   * mates in the tail are nearly as sparse. Measured in the README.
    */
   double IsolatedMoveNoiseWidths = 3.5;
   static constexpr double IsolatedSpacingRatio = 1.25;
