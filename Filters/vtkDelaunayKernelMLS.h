@@ -16,13 +16,14 @@
  * their fit moves, or that lie over the tangent planes of their three nearest
  * surface vertices, farther than MaximumMoveNoiseWidths noise widths, or that
  * their fit moves IsolatedMoveNoiseWidths local widths while sparser than
- * their whole spread, or that lay as far, but not three times as far, outside the oriented tangent
- * planes of OverSurfaceVotes of their 16 nearest surface vertices, or a few widths off
- * LayerProbeVotes vertices of a denser sheet along their normal or the vertices'. Each kept point
- * is projected onto a plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its
- * spread: its 1-ring (ONE_RING) or the kept points within its spread radius (BALL, default).
- * NumberOfPasses Jacobi passes are made. Normals are oriented outward when input 0 carries the
- * classifier's `InsideDirection` array.
+ * their whole spread, or that lay as far, but not three times as far, outside
+ * the oriented tangent planes of OverSurfaceVotes of their 16 nearest surface
+ * vertices, or a few widths off LayerProbeVotes vertices of a denser sheet
+ * along their normal or the vertices'. Each kept point is projected onto a
+ * plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its
+ * spread: its 1-ring (ONE_RING) or the kept points within its spread radius
+ * (BALL, default). NumberOfPasses Jacobi passes are made. Normals are oriented
+ * outward when input 0 carries the classifier's `InsideDirection` array.
  *
  * Output ports: 0 "Smoothed Points" (as vtkDelaunayMLSSmoothing port 0),
  * 1 "Smoothed Surface" (input 1's connectivity, smoothed vertices),

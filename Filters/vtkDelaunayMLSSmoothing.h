@@ -25,10 +25,11 @@
  *    tangent planes of its three nearest surface vertices, farther than
  *    MaximumMoveNoiseWidths noise widths is an outlier too, as is one moved
  *    IsolatedMoveNoiseWidths local widths that is sparser than its whole
- *    spread (a scattered outlier), and one that lay that far outside the oriented tangent planes of
- * OverSurfaceVotes of its 16 nearest surface vertices, but not three times as far (a group floating
- * over the surface), or as far off LayerProbeVotes vertices of a denser sheet along its normal or
- * theirs (a group that is a sheet of its own).
+ *    spread (a scattered outlier), and one that lay that far outside the
+ *    oriented tangent planes of OverSurfaceVotes of its 16 nearest surface
+ *    vertices, but not three times as far (a group floating over the
+ *    surface), or as far off LayerProbeVotes vertices of a denser sheet along
+ *    its normal or theirs (a group that is a sheet of its own).
  *
  * The triangulation of the points is built once.
  *

@@ -300,7 +300,7 @@ void CheckModel(const std::string& folder, const std::string& model)
   neither.Mls.IsolatedMoveNoiseWidths = 0.0;
   const Measure u = RunDelaunayMLS(truth, outliers, neither);
   PrintComparison(model + ": uniform outliers, move test (no isolated-move test)", notIsolated, u);
-  // Measured: 0.73x / 0.74x (triceratops / bunny00).
+  // Measured: 0.68x / 0.76x (triceratops / bunny00).
   CheckRelative(notIsolated.UniformSurviving,
     u.UniformSurviving,
     0.88,

@@ -13,7 +13,6 @@
 #include "CoreTestChecks.h"
 #include "dmlsPipeline.h"
 
-#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <random>
