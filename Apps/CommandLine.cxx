@@ -698,6 +698,19 @@ const std::vector<Group>& Groups()
             Require(x == 0 || x >= 6, o, v, "0 or in [6, 1000000]");
             f->SetMinimumSpreadSize(x);
           } },
+        { "--spread-floor-noise-factor",
+          nullptr,
+          "F",
+          "raise that floor to F x (local noise / spacing), estimated from the cloud, by at most "
+          "60 %; 0 = the fixed floor",
+          "SpreadFloorNoiseFactor",
+          [](Filter* f) { return Shown(f->GetSpreadFloorNoiseFactor()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 1000.0, o, v, "in [0, 1000]");
+            f->SetSpreadFloorNoiseFactor(x);
+          } },
         { "--remove-floating",
           nullptr,
           nullptr,

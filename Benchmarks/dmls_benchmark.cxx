@@ -107,6 +107,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "residual", [](auto& q, double x) { q.Mls.ResidualThreshold = x; } },
       { "spreadcap", [](auto& q, double x) { q.Mls.MaximumSpreadSize = static_cast<int>(x); } },
       { "minspread", [](auto& q, double x) { q.Mls.MinimumSpreadSize = static_cast<int>(x); } },
+      { "floornoise", [](auto& q, double x) { q.Mls.SpreadFloorNoiseFactor = x; } },
       { "floating", [](auto& q, double x) { q.Mls.RemoveFloatingPoints = x != 0; } },
       { "sameside", [](auto& q, double x) { q.Mls.SameSideTolerance = x; } },
       { "sheetgap", [](auto& q, double x) { q.Mls.SheetGapRatio = x; } },
@@ -215,7 +216,8 @@ Output RunDelaunayMLS(const std::vector<dmls::Vec3>& points,
   note << "outliers_in_sample=" << outliersInSample << " outliers_on_surface=" << outliersOnSurface
        << " clustered_in_sample=" << clusteredInSample
        << " clustered_on_surface=" << clusteredOnSurface
-       << " noise_spacing=" << r.Smoothed.NoiseToSpacing << " cap=" << r.Smoothed.SpreadCap << " ";
+       << " noise_spacing=" << r.Smoothed.NoiseToSpacing << " cap=" << r.Smoothed.SpreadCap
+       << " floor=" << r.Smoothed.SpreadFloor << " ";
   note << "source=" << static_cast<int>(r.Source) << " inner=" << r.Balls.InnerCount
        << " outer=" << r.Balls.OuterCount << " small=" << r.Balls.SmallCount
        << " sample=" << r.Sample.size() << " sparse=" << r.Surface.SparseCount

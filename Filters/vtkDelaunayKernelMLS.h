@@ -254,9 +254,27 @@ public:
   ///@}
 
   ///@{
-  /** Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off). */
+  /**
+   * Fewest points of a ball spread, the nearest to its centre (default 20;
+   * 0 = off), raised where the noise is thick (see SpreadFloorNoiseFactor).
+   */
   vtkSetMacro(MinimumSpreadSize, int);
   vtkGetMacro(MinimumSpreadSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Raise MinimumSpreadSize to this factor times the local noise over the
+   * spacing, by at most 60 % (default 34; 0 = the fixed floor). The local
+   * noise is read over fewer neighbours than the noise the spread cap
+   * follows, so curvature inflates it less: a detailed surface under thin
+   * noise keeps the floor its fine parts want, while a band about a spacing
+   * thick is averaged over more points. Above the limit the spread radius
+   * decides, since larger floors shrink parts as thin as a spread. The floor
+   * used is the field data SpreadSizeFloor of the smoothed points.
+   */
+  vtkSetClampMacro(SpreadFloorNoiseFactor, double, 0.0, 1000.0);
+  vtkGetMacro(SpreadFloorNoiseFactor, double);
   ///@}
 
   ///@{
@@ -317,6 +335,7 @@ protected:
   int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
+  double SpreadFloorNoiseFactor = 34.0;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;
   double SpreadScale = 1.0;

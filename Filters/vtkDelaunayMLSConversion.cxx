@@ -344,14 +344,18 @@ void BuildSmoothedOutputs(vtkPointSet* input,
   noise->SetValue(0, mls.NoiseToSpacing);
   auto cap = MakeArray<vtkIntArray>("SpreadSizeCap", 1);
   cap->SetValue(0, static_cast<int>(mls.SpreadCap));
+  auto floor = MakeArray<vtkIntArray>("SpreadSizeFloor", 1);
+  floor->SetValue(0, static_cast<int>(mls.SpreadFloor));
   fd->RemoveArray("EstimatedNoise");
   fd->RemoveArray("EstimatedLocalNoise");
   fd->RemoveArray("NoiseToSpacing");
   fd->RemoveArray("SpreadSizeCap");
+  fd->RemoveArray("SpreadSizeFloor");
   fd->AddArray(width);
   fd->AddArray(localWidth);
   fd->AddArray(noise);
   fd->AddArray(cap);
+  fd->AddArray(floor);
   if (outliers)
   {
     BuildPointOutput(input, outlierIds, outlierPositions, outliers);

@@ -160,6 +160,7 @@ dmls::MlsParameters MlsParametersOf(Filter& filter)
   parameters.LayerProbeVotes = filter.GetLayerProbeVotes();
   parameters.MaximumResidualNoiseWidths = filter.GetMaximumResidualNoiseWidths();
   parameters.MinimumSpreadSize = filter.GetMinimumSpreadSize();
+  parameters.SpreadFloorNoiseFactor = filter.GetSpreadFloorNoiseFactor();
   parameters.RemoveFloatingPoints = filter.GetRemoveFloatingPoints();
   parameters.DropOutliers = filter.GetDropOutliers();
   parameters.SpreadScale = filter.GetSpreadScale();
@@ -194,6 +195,7 @@ void PrintMlsProperties(ostream& os, vtkIndent indent, Filter& filter)
   os << indent << "LayerProbeVotes: " << filter.GetLayerProbeVotes() << "\n";
   os << indent << "MaximumResidualNoiseWidths: " << filter.GetMaximumResidualNoiseWidths() << "\n";
   os << indent << "MinimumSpreadSize: " << filter.GetMinimumSpreadSize() << "\n";
+  os << indent << "SpreadFloorNoiseFactor: " << filter.GetSpreadFloorNoiseFactor() << "\n";
   os << indent << "RemoveFloatingPoints: " << (filter.GetRemoveFloatingPoints() ? "On" : "Off")
      << "\n";
   os << indent << "DropOutliers: " << (filter.GetDropOutliers() ? "On" : "Off") << "\n";

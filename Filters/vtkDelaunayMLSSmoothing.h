@@ -45,7 +45,8 @@
  *   `SpreadSizeCap`: the cloud's noise, the same over its spacing and the
  *   spread cap it set (see SpreadSizeNoiseFactor, KeepNoiseWidths), and
  *   `EstimatedLocalNoise`, the noise read over fewer neighbours, which
- *   OverSurfaceVotes measures against.
+ *   OverSurfaceVotes measures against and `SpreadSizeFloor` follows (see
+ *   SpreadFloorNoiseFactor).
  * - 1 "Smoothed Surface": the preliminary surface with its vertices at their
  *   smoothed positions (same connectivity). The surface ports' triangles face
  *   outward, the way the normals do.
@@ -504,11 +505,27 @@ public:
   ///@{
   /**
    * Extend a ball spread holding fewer points to this many nearest ones
-   * (default 20; 0 = off). At low noise the preliminary surface's edges are
+   * (default 20; 0 = off), or more where the noise is thick (see
+   * SpreadFloorNoiseFactor). At low noise the preliminary surface's edges are
    * short and the spread radius holds too few points to smooth.
    */
   vtkSetMacro(MinimumSpreadSize, int);
   vtkGetMacro(MinimumSpreadSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Raise MinimumSpreadSize to this factor times the local noise over the
+   * spacing, by at most 60 % (default 34; 0 = the fixed floor). The local
+   * noise is read over fewer neighbours than the noise the spread cap
+   * follows, so curvature inflates it less: a detailed surface under thin
+   * noise keeps the floor its fine parts want, while a band about a spacing
+   * thick is averaged over more points. Above the limit the spread radius
+   * decides, since larger floors shrink parts as thin as a spread. The floor
+   * used is the field data SpreadSizeFloor of the smoothed points.
+   */
+  vtkSetClampMacro(SpreadFloorNoiseFactor, double, 0.0, 1000.0);
+  vtkGetMacro(SpreadFloorNoiseFactor, double);
   ///@}
 
   ///@{
@@ -633,6 +650,7 @@ protected:
   int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;
   int MinimumSpreadSize = 20;
+  double SpreadFloorNoiseFactor = 34.0;
   bool RemoveFloatingPoints = false;
   bool DropOutliers = true;
   bool GenerateBalls = false;

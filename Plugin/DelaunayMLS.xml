@@ -191,8 +191,12 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
       </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
-        <Documentation>Extend a ball spread holding fewer points to this many nearest ones (default 20; 0 = off; otherwise at least 6 and at most Maximum Spread Size). At low noise the preliminary surface has short edges, and a ball of the spread radius holds too few points to smooth.</Documentation>
+        <Documentation>Extend a ball spread holding fewer points to this many nearest ones (default 20; 0 = off; otherwise at least 6 and at most Maximum Spread Size), or to more where the noise is thick (Spread Floor Noise Factor). At low noise the preliminary surface has short edges, and a ball of the spread radius holds too few points to smooth.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SpreadFloorNoiseFactor" command="SetSpreadFloorNoiseFactor" number_of_elements="1" default_values="34" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Raise Minimum Spread Size to this factor times the local noise over the spacing, by at most 60 % (default 34; 0 = the fixed floor). The local noise is read over fewer neighbours than the noise the spread cap follows, so curvature inflates it less: a detailed surface under thin noise keeps the floor its fine parts want, while a noise band about a spacing thick is averaged over more points. Above the limit the spread radius decides, since larger floors shrink parts as thin as a spread. The floor used is the field data SpreadSizeFloor of Smoothed Points.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="RemoveFloatingPoints" command="SetRemoveFloatingPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Also remove smoothed points that float a few noise widths off a denser sheet of the surface facing the same way (default off): most of a clustered group of outliers pushed off the surface, or a ghost layer, goes; so do about 1 % of the true points where noise and features are of one size. Slow where the noise is thick against the spacing (the MLS stage about 9x longer on 400K points).</Documentation>
@@ -232,7 +236,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MaximumMoveNoiseWidths"/><Property name="IsolatedMoveNoiseWidths"/><Property name="OverSurfaceVotes"/><Property name="LayerProbeVotes"/><Property name="MaximumResidualNoiseWidths"/><Property name="MinimumSpreadSize"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MaximumMoveNoiseWidths"/><Property name="IsolatedMoveNoiseWidths"/><Property name="OverSurfaceVotes"/><Property name="LayerProbeVotes"/><Property name="MaximumResidualNoiseWidths"/><Property name="MinimumSpreadSize"/><Property name="SpreadFloorNoiseFactor"/>
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
@@ -489,8 +493,12 @@ Surface.
       </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
-        <Documentation>Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off).</Documentation>
+        <Documentation>Fewest points of a ball spread, the nearest to its centre (default 20; 0 = off), raised where the noise is thick (Spread Floor Noise Factor).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SpreadFloorNoiseFactor" command="SetSpreadFloorNoiseFactor" number_of_elements="1" default_values="34" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Raise Minimum Spread Size to this factor times the local noise over the spacing, by at most 60 % (default 34; 0 = the fixed floor). The local noise is read over fewer neighbours than the noise the spread cap follows, so curvature inflates it less: a detailed surface under thin noise keeps the floor its fine parts want, while a noise band about a spacing thick is averaged over more points. Above the limit the spread radius decides, since larger floors shrink parts as thin as a spread. The floor used is the field data SpreadSizeFloor of Smoothed Points.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="RemoveFloatingPoints" command="SetRemoveFloatingPoints" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Also remove smoothed points floating a few noise widths off a denser sheet facing the same way (default off; needs the InsideDirection array of the ball classifier).</Documentation>

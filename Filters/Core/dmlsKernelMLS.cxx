@@ -194,6 +194,8 @@ private:
   std::unique_ptr<KdTree> SurfaceTree;
   NoiseEstimate Noise;
   std::size_t Cap = 0;
+  /** A ball spread with fewer points takes this many nearest (0 = off). */
+  std::size_t Floor = 0;
   double Margin = 0.0;
   bool ResidualTest = false;
   /** Per point: its nearest surface vertex. */
@@ -344,9 +346,11 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
   std::size_t& cap = this->Cap;
   cap = static_cast<std::size_t>(parameters.MaximumSpreadSize);
   const bool capFollowsNoise = cap > 0 && parameters.SpreadSizeNoiseFactor > 0.0;
+  const bool floorFollowsNoise =
+    parameters.MinimumSpreadSize > 0 && parameters.SpreadFloorNoiseFactor > 0.0;
   this->ResidualTest = parameters.MaximumResidualNoiseWidths > 0.0 && parameters.Passes >= 2;
   const bool residualTest = this->ResidualTest;
-  if (capFollowsNoise || parameters.KeepNoiseWidths > 0.0 ||
+  if (capFollowsNoise || floorFollowsNoise || parameters.KeepNoiseWidths > 0.0 ||
     parameters.MaximumMoveNoiseWidths > 0.0 || parameters.IsolatedMoveNoiseWidths > 0.0 ||
     residualTest || (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
   {
@@ -365,7 +369,28 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
     const double lowest = std::max(6, parameters.MinimumSpreadSize);
     cap = static_cast<std::size_t>(std::max(lowest, std::min(static_cast<double>(cap), wanted)));
   }
+  // The floor follows the local noise, which curvature inflates less: a
+  // detailed surface under thin noise keeps 20-point spreads.
+  std::size_t& spreadFloor = this->Floor;
+  spreadFloor = static_cast<std::size_t>(parameters.MinimumSpreadSize);
+  if (floorFollowsNoise && noise.Spacing > 0.0)
+  {
+    const double localToSpacing = noise.LocalNoise / noise.Spacing;
+    double raised = std::round(parameters.SpreadFloorNoiseFactor * localToSpacing);
+    raised = std::min(
+      raised, std::floor(MlsParameters::SpreadFloorRaiseLimit * parameters.MinimumSpreadSize));
+    if (parameters.MaximumSpreadSize > 0)
+    {
+      raised = std::min(raised, static_cast<double>(parameters.MaximumSpreadSize));
+    }
+    spreadFloor = std::max(spreadFloor, static_cast<std::size_t>(std::max(0.0, raised)));
+    if (cap > 0)
+    {
+      cap = std::max(cap, spreadFloor);
+    }
+  }
   result.SpreadCap = cap;
+  result.SpreadFloor = spreadFloor;
   // Where the noise is thick against the spacing, the band reaches beyond the
   // spread radius of its surface vertex; the margin keeps its tails.
   this->Margin = parameters.KeepNoiseWidths * noise.Noise;
@@ -538,7 +563,7 @@ void DelaunayKernelRun::GatherSpreadsAndFit()
           lastReach = std::sqrt(KeepNearest(nearest, cap, reach * reach));
         }
         takeNearest();
-        const auto floorSize = static_cast<std::size_t>(parameters.MinimumSpreadSize);
+        const std::size_t floorSize = this->Floor;
         if (hits.size() < floorSize)
         {
           // Where the surface's edges are short (low noise) the ball holds a

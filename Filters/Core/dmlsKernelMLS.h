@@ -37,11 +37,12 @@ struct MlsResult
   /**
    * The estimated noise (RMS residual of local quadratic fits, in the points'
    * units) and the noise over the spacing, both 0 when not estimated, and the
-   * spread cap used (0 = none).
+   * spread cap and floor used (0 = none).
    */
   double Noise = 0.0;
   double NoiseToSpacing = 0.0;
   std::size_t SpreadCap = 0;
+  std::size_t SpreadFloor = 0;
   /** The local noise the over-surface test measured against (NoiseEstimate::LocalNoise). */
   double LocalNoise = 0.0;
   /**

@@ -46,6 +46,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("MaximumMoveNoiseWidths must lie in [0, 100]");
   }
+  if (!(this->SpreadFloorNoiseFactor >= 0.0 && this->SpreadFloorNoiseFactor <= 1000.0))
+  {
+    throw InvalidParameterError("SpreadFloorNoiseFactor must lie in [0, 1000]");
+  }
   if (!(this->IsolatedMoveNoiseWidths >= 0.0 && this->IsolatedMoveNoiseWidths <= 100.0))
   {
     throw InvalidParameterError("IsolatedMoveNoiseWidths must lie in [0, 100]");

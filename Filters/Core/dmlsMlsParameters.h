@@ -82,11 +82,24 @@ struct MlsParameters
    */
   double KeepNoiseWidths = 4.0;
   /**
-   * Extend a ball spread holding fewer points to this many nearest (0 = off).
-   * At low noise the preliminary surface's edges are short and a ball of the
-   * spread radius holds a handful of points, too few to smooth.
+   * Extend a ball spread holding fewer points to this many nearest (0 = off;
+   * raised by SpreadFloorNoiseFactor). At low noise the preliminary surface's
+   * edges are short and a ball of the spread radius holds a handful of
+   * points, too few to smooth.
    */
   int MinimumSpreadSize = 20;
+  /**
+   * Raise that floor to this factor times (local noise / spacing), by at most
+   * SpreadFloorRaiseLimit (0 = the fixed floor). The local noise is
+   * NoiseEstimate::LocalNoise, which curvature inflates less than the
+   * 128-point noise the cap follows, so a detailed surface under thin noise
+   * keeps the small floor its fine parts want, while a band near a spacing
+   * thick averages over more points. Above the limit the spread radius
+   * decides: larger floors shrink parts as thin as a spread. Measured in the
+   * README.
+   */
+  double SpreadFloorNoiseFactor = 34.0;
+  static constexpr double SpreadFloorRaiseLimit = 1.6;
   /**
    * Drop smoothed points that float a few noise widths off a denser sheet of
    * the surface (clustered outliers, ghost layers). Measured: fewer outliers

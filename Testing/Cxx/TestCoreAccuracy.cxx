@@ -242,8 +242,9 @@ void CheckModel(const std::string& folder, const std::string& model)
   dmlsbench::CaseSpec spec = Spec(15000, 0.005, 3);
   const dmlsbench::NoisyCase clean = truth.Make(spec);
   const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, clean);
-  // Measured at 15K points: 0.452 / 0.426 (triceratops / bunny00; 0.49-0.50 before ball
-  // spreads had a floor of 20 points); k-NN MLS at its best k (40): 0.425 / 0.43.
+  // Measured at 15K points: 0.402 / 0.411 (triceratops / bunny00; 0.440 / 0.421 with the
+  // floor fixed at 20 points, 0.49-0.50 before ball spreads had one); k-NN MLS at its best
+  // k (40): 0.427 / 0.431.
   Check(m.Ratio <= 0.5, model + ": noise only, RMS ratio", m.Ratio, 0.5);
   Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
   // Measured: 3.1 % (triceratops), 1.2 % (bunny00) of the normals point inward.
@@ -251,12 +252,17 @@ void CheckModel(const std::string& folder, const std::string& model)
   double bestKnn = 1e9;
   for (int k : { 10, 20, 40 })
     bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
-  // Measured: 1.06x and 0.99x of the best k-NN MLS.
-  Check(m.Ratio < 1.15 * bestKnn,
-    model + ": ratio within 1.15x of the best k-NN MLS (k=10,20,40)",
-    m.Ratio,
-    1.15 * bestKnn);
+  // Measured: 0.94x and 0.95x of the best k-NN MLS (1.03x and 0.98x with the floor fixed).
+  Check(
+    m.Ratio < bestKnn, model + ": ratio below the best k-NN MLS (k=10,20,40)", m.Ratio, bestKnn);
   Check(sameForThreads, model + ": 1 and 2 threads give identical output", sameForThreads, 1);
+  // The spread floor raised with the local noise (here about a spacing thick:
+  // 30-32 points), against the fixed floor of 20. Measured: 0.91x / 0.98x.
+  const Measure fixedFloor =
+    RunDelaunayMLS(truth, clean, WithMls(&dmls::MlsParameters::SpreadFloorNoiseFactor, 0.0));
+  PrintComparison(model + ": noise only, spread floor raised with the noise", m, fixedFloor);
+  CheckRelative(
+    m.Ratio, fixedFloor.Ratio, 0.99, model + ": noise only, ratio, raised / fixed floor");
 
   // Orientation where the noisy band is thicker than the spacing (sigma = 1 %).
   // Measured: 8.2 % and 3.5 % inward (per-point inside directions alone: 19 % and 35 %).
@@ -351,10 +357,12 @@ void CheckModel(const std::string& folder, const std::string& model)
   const Measure r = RunDelaunayMLS(truth, clustered, residualAlone);
   PrintComparison(
     model + ": clustered outliers, residual test at 1.1 (no sparse-layer test)", r, noLayer);
-  // Measured: 0.87x / 0.83x (triceratops / bunny00).
+  // Measured: 0.95x / 0.92x (triceratops / bunny00; 0.87x / 0.83x with the
+  // spread floor fixed at 20, whose smaller spreads leave the group's fits
+  // rougher).
   CheckRelative(r.ClusteredSurviving,
     noLayer.ClusteredSurviving,
-    0.93,
+    0.97,
     model + ": clustered surviving, residual test / without");
   Check(
     r.TrueLost <= 0.005, model + ": clustered, residual test, true points lost", r.TrueLost, 0.005);
@@ -434,8 +442,9 @@ void CheckLargerClouds(const std::string& folder)
     // about two spacings): the noise band's tails reach past the spread radius
     // of their surface vertex. The keep margin of a few estimated noise widths
     // holds them; the spread radius alone (the paper) loses them. Measured:
-    // 0.11 % lost with the margin, 0.24 % without; ratio 0.451 / 0.449 (the
-    // kept tails are the input's worst points).
+    // 0.13 % lost with the margin, 0.26 % without; ratio 0.429 / 0.426 (the
+    // kept tails are the input's worst points; 0.11 % / 0.24 % and 0.451 /
+    // 0.449 with the spread floor fixed at 20).
     const dmlsbench::GroundTruth truth(folder + "/elephant.off");
     dmlsbench::CaseSpec spec = Spec(60000, 0.01, 3);
     const dmlsbench::NoisyCase thick = truth.Make(spec);
@@ -452,8 +461,8 @@ void CheckLargerClouds(const std::string& folder)
     std::printf("elephant 60K, sigma 1 %%, defaults: true points lost %.4f, ratio %.3f\n",
       defaults.TrueLost,
       defaults.Ratio);
-    // Measured: 0.26 % (0.46 % before the sparse-layer test read the whole
-    // cloud's spacing).
+    // Measured: 0.24 % (0.26 % with the spread floor fixed at 20, 0.46 %
+    // before the sparse-layer test read the whole cloud's spacing).
     Check(defaults.TrueLost <= 0.006,
       "elephant 60K sigma 1 %: true points lost, defaults",
       defaults.TrueLost,
@@ -468,7 +477,7 @@ void CheckLargerClouds(const std::string& folder)
       margin.TrueLost <= 0.004, "elephant 60K sigma 1 %: true points lost", margin.TrueLost, 0.004);
     CheckRelative(margin.TrueLost,
       bare.TrueLost,
-      0.5,
+      0.6,
       "elephant 60K sigma 1 %: lost with the margin / without");
     Check(margin.Ratio <= 0.55, "elephant 60K sigma 1 %: RMS ratio", margin.Ratio, 0.55);
   }

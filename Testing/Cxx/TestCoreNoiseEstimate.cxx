@@ -5,9 +5,9 @@
 // sqrt(4 pi / n) and the noise is the sigma of the Gaussian offsets. The
 // estimate must track the truth from a quarter to twice the spacing, and the
 // cap must be the documented clamp of SpreadSizeNoiseFactor x the estimate
-// squared. On a smooth sphere, where no spread is too large, the smaller cap
-// may cost only a little accuracy (its gain is on thin parts and curvature:
-// core.accuracy and the benchmark). On a wavy plane whose waves a quadratic
+// squared, the floor that of SpreadFloorNoiseFactor x the local estimate. On a smooth sphere, where
+// no spread is too large, the smaller cap may cost only a little accuracy (its gain is on thin
+// parts and curvature: core.accuracy and the benchmark). On a wavy plane whose waves a quadratic
 // over 128 points cannot follow, the local estimate must still read the noise.
 #include "CoreTestChecks.h"
 #include "dmlsKernelMLS.h"
@@ -93,9 +93,17 @@ int main()
       local,
       0.7 * ratio,
       high);
+    // The floor follows the local noise, by at most 60 %: 20 / 20 / 32 / 32.
+    const double minimum = defaults.Mls.MinimumSpreadSize;
+    const double localToSpacing = r.Smoothed.LocalNoise * estimate / r.Smoothed.Noise;
+    const double expectedFloor = std::max(minimum,
+      std::min(std::floor(dmls::MlsParameters::SpreadFloorRaiseLimit * minimum),
+        std::round(defaults.Mls.SpreadFloorNoiseFactor * localToSpacing)));
+    const double spreadFloor = static_cast<double>(r.Smoothed.SpreadFloor);
+    Check(spreadFloor == expectedFloor, tag + "spread floor", spreadFloor, expectedFloor);
     const double wanted = std::round(defaults.Mls.SpreadSizeNoiseFactor * estimate * estimate);
-    const double expected = std::max<double>(
-      defaults.Mls.MinimumSpreadSize, std::min<double>(defaults.Mls.MaximumSpreadSize, wanted));
+    const double expected =
+      std::max<double>(expectedFloor, std::min<double>(defaults.Mls.MaximumSpreadSize, wanted));
     const double cap = static_cast<double>(r.Smoothed.SpreadCap);
     Check(cap == expected, tag + "spread cap", cap, expected, expected);
     if (ratio == 0.5)

@@ -254,6 +254,10 @@ int main()
   Check(cap == smoothing->GetMinimumSpreadSize() &&
       smoothed->GetPointData()->GetArray("SpreadSize")->GetRange()[1] <= cap,
     "field data SpreadSizeCap is the floor at this noise and bounds SpreadSize");
+  // A quarter of a spacing of noise does not raise the floor (34 x 0.25 < 20).
+  vtkDataArray* spreadFloor = smoothed->GetFieldData()->GetArray("SpreadSizeFloor");
+  Check(spreadFloor && spreadFloor->GetTuple1(0) == smoothing->GetMinimumSpreadSize(),
+    "field data SpreadSizeFloor is MinimumSpreadSize at this noise");
 
   // Normals point outward on a clean sphere, where inside and outside are known.
   // (With scattered outliers the inner/outer labels, hence the sides, are not reliable yet.)
