@@ -90,7 +90,8 @@ struct MlsParameters
   int MinimumSpreadSize = 20;
   /**
    * Raise that floor to this factor times (local noise / spacing), by at most
-   * SpreadFloorRaiseLimit (0 = the fixed floor). The local noise is
+   * SpreadFloorRaiseLimit, and the spread cap to the floor where it is lower
+   * (0 = the fixed floor). The local noise is
    * NoiseEstimate::LocalNoise, which curvature inflates less than the
    * 128-point noise the cap follows, so a detailed surface under thin noise
    * keeps the small floor its fine parts want, while a band near a spacing

@@ -5,10 +5,11 @@
 // sqrt(4 pi / n) and the noise is the sigma of the Gaussian offsets. The
 // estimate must track the truth from a quarter to twice the spacing, and the
 // cap must be the documented clamp of SpreadSizeNoiseFactor x the estimate
-// squared, the floor that of SpreadFloorNoiseFactor x the local estimate. On a smooth sphere, where
-// no spread is too large, the smaller cap may cost only a little accuracy (its gain is on thin
-// parts and curvature: core.accuracy and the benchmark). On a wavy plane whose waves a quadratic
-// over 128 points cannot follow, the local estimate must still read the noise.
+// squared, the floor that of SpreadFloorNoiseFactor x the local estimate. On
+// a smooth sphere, where no spread is too large, the smaller cap may cost only
+// a little accuracy (its gain is on thin parts and curvature: core.accuracy and
+// the benchmark). On a wavy plane whose waves a quadratic over 128 points
+// cannot follow, the local estimate must still read the noise.
 #include "CoreTestChecks.h"
 #include "dmlsKernelMLS.h"
 #include "dmlsPipeline.h"
