@@ -383,7 +383,7 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
     {
       raised = std::min(raised, static_cast<double>(parameters.MaximumSpreadSize));
     }
-    spreadFloor = std::max(spreadFloor, static_cast<std::size_t>(std::max(0.0, raised)));
+    spreadFloor = std::max(spreadFloor, static_cast<std::size_t>(raised));
     if (cap > 0)
     {
       cap = std::max(cap, spreadFloor);
