@@ -667,7 +667,8 @@ const std::vector<Group>& Groups()
           "(1.5 where it faces away) that see it that far off their tangent planes (a group that "
           "is a sheet of its own in a dense cloud), or whose input position lies 4 to 12 widths "
           "out within 3 widths of the normal lines of N vertices of a sheet 1.4 times denser (1.5 "
-          "facing away), a gap between; 0 = off",
+          "facing away), a gap between, or that has N vertices 4 to 12 widths behind it, turned "
+          "its way, of a sheet 1.15 times denser, a gap between; 0 = off",
           "LayerProbeVotes",
           [](Filter* f) { return std::to_string(f->GetLayerProbeVotes()); },
           [](const std::string& o, const std::string& v, Filter* f, Settings&)

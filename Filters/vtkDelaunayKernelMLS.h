@@ -19,7 +19,8 @@
  * their whole spread, or that lay as far, but not three times as far, outside
  * the oriented tangent planes of OverSurfaceVotes of their 16 nearest surface
  * vertices, or a few widths off LayerProbeVotes vertices of a denser sheet
- * along their normal or the vertices'. Each kept point is projected onto a
+ * along their normal or the vertices', or behind them and turned their way.
+ * Each kept point is projected onto a
  * plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its
  * spread: its 1-ring (ONE_RING) or the kept points within its spread radius
  * (BALL, default). NumberOfPasses Jacobi passes are made. Normals are oriented
@@ -234,7 +235,14 @@ public:
    * 3 widths of the line: a point so seen by vertices of one side goes when
    * it is 1.4 times sparser than their median (1.5 facing away) and a gap
    * parts it from them, since a thick group's own normals tilt while the
-   * sheet's beneath do not. Needs what OverSurfaceVotes needs.
+   * sheet's beneath do not. And it looks behind the point, 4 to 12 widths
+   * against its outward normal, within 2 widths or twice its spacing of the
+   * line and no farther from it than behind: a point goes when that many
+   * vertices there turn its way (normals within 37 degrees of its own), none
+   * turned away lies nearer, it is 1.15 times sparser than their median and
+   * a gap parts it from them. Behind a surface point lies the solid, whose
+   * far face turns the other way; behind a floating group lies the surface
+   * it floats over. Needs what OverSurfaceVotes needs.
    */
   vtkSetClampMacro(LayerProbeVotes, int, 0, 64);
   vtkGetMacro(LayerProbeVotes, int);

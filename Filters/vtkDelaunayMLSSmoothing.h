@@ -29,7 +29,8 @@
  *    oriented tangent planes of OverSurfaceVotes of its 16 nearest surface
  *    vertices, but not three times as far (a group floating over the
  *    surface), or as far off LayerProbeVotes vertices of a denser sheet along
- *    its normal or theirs (a group that is a sheet of its own).
+ *    its normal or theirs, or behind it and turned its way (a group that is a
+ *    sheet of its own).
  *
  * The triangulation of the points is built once.
  *
@@ -483,7 +484,14 @@ public:
    * 3 widths of the line: a point so seen by vertices of one side goes when
    * it is 1.4 times sparser than their median (1.5 facing away) and a gap
    * parts it from them, since a thick group's own normals tilt while the
-   * sheet's beneath do not. Needs what OverSurfaceVotes needs.
+   * sheet's beneath do not. And it looks behind the point, 4 to 12 widths
+   * against its outward normal, within 2 widths or twice its spacing of the
+   * line and no farther from it than behind: a point goes when that many
+   * vertices there turn its way (normals within 37 degrees of its own), none
+   * turned away lies nearer, it is 1.15 times sparser than their median and
+   * a gap parts it from them. Behind a surface point lies the solid, whose
+   * far face turns the other way; behind a floating group lies the surface
+   * it floats over. Needs what OverSurfaceVotes needs.
    */
   vtkSetClampMacro(LayerProbeVotes, int, 0, 64);
   vtkGetMacro(LayerProbeVotes, int);

@@ -198,8 +198,21 @@ struct MlsParameters
    * gap parts it from this many of them (the kept points within a width of
    * the midpoint at most LayerNormalGapShare of those within a width of the
    * vertex): a thick layer's own normals tilt, the sheet's beneath do not,
-   * and a crease or fold of the surface fills the space between. Needs what
-   * the over-surface test needs. Measured in the README.
+   * and a crease or fold of the surface fills the space between. And the
+   * same votes probe behind the point: a point goes when this many surface
+   * vertices lie 1 to OverSurfaceHeightRange times the limit behind its input
+   * position (against its outward normal), within LayerProbeRadiusWidths
+   * widths or LayerBackRadiusSpacings of its 5-nearest spacing of its normal
+   * line and no farther from it than behind, with normals within
+   * LayerBackCosine of its own and nearer than any vertex whose normal
+   * opposes its own, its spacing is LayerBackDensityRatio times their median
+   * and a gap parts it from this many of them (as above). Behind a surface
+   * point lies the solid, whose far face turns the other way; behind a layer
+   * lies the sheet it floats over, turned its way; the two faces of a thin
+   * part over another part come closer than the noise and count twice the
+   * density, and the sparse tail of a thick band has its own points between
+   * it and its sheet. Needs what the over-surface test needs. Measured in
+   * the README.
    */
   int LayerProbeVotes = 3;
   static constexpr double LayerProbeNearWidths = 3.0;
@@ -209,6 +222,9 @@ struct MlsParameters
   static constexpr double LayerNormalRadiusWidths = 3.0;
   static constexpr double LayerNormalDensityRatio = 1.4;
   static constexpr double LayerNormalGapShare = 0.12;
+  static constexpr double LayerBackRadiusSpacings = 2.0;
+  static constexpr double LayerBackCosine = 0.8;
+  static constexpr double LayerBackDensityRatio = 1.15;
   /**
    * Drop a kept point whose last fit leaves an RMS residual above this many
    * estimated noise widths (0 = off, the paper). The last pass fits the

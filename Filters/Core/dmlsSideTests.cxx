@@ -174,8 +174,91 @@ double SideTests::SpreadSpacing(std::uint32_t i, std::vector<double>& values) co
 
 bool SideTests::BesideDenserSheet(std::size_t k, Scratch& scratch) const
 {
+  const std::uint32_t i = this->In.KeptIndices[k];
   return this->LayerProbe &&
-    (this->OverDenserSheet[k] || this->NextToDenserSheet(this->In.KeptIndices[k], scratch));
+    (this->OverDenserSheet[k] || this->NextToDenserSheet(i, scratch) ||
+      this->BacksOntoDenserSheet(i, scratch));
+}
+
+// The vertices behind the input position, in one range query around the
+// middle of the span. The sideways reach follows the spacing too: where the
+// noise is thin against the spacing, a few widths hold no vertex. Each vertex
+// lies more behind than beside, as SideOf asks: a curved sheet's own vertices
+// sag behind its points only far sideways.
+bool SideTests::BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const
+{
+  if (!this->HasNormal(i))
+  {
+    return false;
+  }
+  const auto& current = this->In.Smoothed;
+  const auto& normals = this->In.Normals;
+  const double width = this->Limit / this->Parameters.MaximumMoveNoiseWidths;
+  const double nearest = this->Limit;
+  const double farthest = MlsParameters::OverSurfaceHeightRange * this->Limit;
+  const double lateral = std::max(MlsParameters::LayerProbeRadiusWidths * width,
+    MlsParameters::LayerBackRadiusSpacings * (*this->AllSpacing)[i]);
+  const double half = 0.5 * (farthest - nearest);
+  const Vec3& point = this->In.Points[i];
+  const Vec3 back = -1.0 * normals[i];
+  this->In.SurfaceTree.WithinRadiusUnordered(point + (0.5 * (nearest + farthest)) * back,
+    std::sqrt(half * half + lateral * lateral),
+    scratch.Hits);
+  double opposed = std::numeric_limits<double>::infinity();
+  scratch.Behind.clear();
+  for (KdTree::Index h : scratch.Hits)
+  {
+    const std::uint32_t v = this->In.SurfaceVertices[h];
+    if (v == i || !this->HasNormal(v))
+    {
+      continue;
+    }
+    const Vec3 d = current[v] - point;
+    const double depth = Dot(d, back);
+    const double sideways = Dot(d, d) - depth * depth;
+    if (depth < nearest || depth > farthest || sideways > lateral * lateral ||
+      sideways > depth * depth)
+    {
+      continue;
+    }
+    const double cosine = Dot(normals[v], normals[i]);
+    if (cosine < -MlsParameters::LayerBackCosine)
+    {
+      opposed = std::min(opposed, depth);
+    }
+    else if (cosine > MlsParameters::LayerBackCosine)
+    {
+      scratch.Behind.emplace_back(depth, h);
+    }
+  }
+  // Only the sheet before the first one turned away: beyond it lies another part.
+  const auto beyond = std::remove_if(scratch.Behind.begin(),
+    scratch.Behind.end(),
+    [opposed](const std::pair<double, KdTree::Index>& hit) { return !(hit.first < opposed); });
+  scratch.Behind.erase(beyond, scratch.Behind.end());
+  const auto votes = static_cast<std::size_t>(this->Parameters.LayerProbeVotes);
+  if (scratch.Behind.size() < votes)
+  {
+    return false;
+  }
+  const double ownSpacing = this->SpreadSpacing(i, scratch.Values);
+  scratch.Values.clear();
+  for (const auto& hit : scratch.Behind)
+  {
+    scratch.Values.push_back(this->VertexSpacing[hit.second]);
+  }
+  if (!(ownSpacing > MlsParameters::LayerBackDensityRatio * Median(scratch.Values)))
+  {
+    return false;
+  }
+  // A band's sparse tail lies over its own sheet, points between.
+  std::size_t parted = 0;
+  for (std::size_t c = 0; c < scratch.Behind.size() && parted < votes; ++c)
+  {
+    const std::uint32_t v = this->In.SurfaceVertices[scratch.Behind[c].second];
+    parted += this->PartedByGap(v, i, scratch.Hits) ? 1 : 0;
+  }
+  return parted >= votes;
 }
 
 // The surface vertices near the point's normal line, a few widths away on

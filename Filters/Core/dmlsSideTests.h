@@ -3,8 +3,9 @@
 /**
  * The MLS stage's outlier tests that need the sides of the surface: the
  * over-surface test (MlsParameters::OverSurfaceVotes) and the layer probe
- * (MlsParameters::LayerProbeVotes). Both run after the passes, on normals
- * oriented outward.
+ * (MlsParameters::LayerProbeVotes: along the point's normal, along the
+ * surface vertices' normals and behind the point). Both run after the
+ * passes, on normals oriented outward.
  */
 #ifndef dmlsSideTests_h
 #define dmlsSideTests_h
@@ -54,6 +55,8 @@ public:
     std::vector<std::pair<double, KdTree::Index>> Nearest;
     std::vector<KdTree::Index> Hits;
     std::vector<double> Values;
+    /** The probe behind a point: (depth, surface vertex slot) of the vertices turned its way. */
+    std::vector<std::pair<double, KdTree::Index>> Behind;
   };
 
   /**
@@ -73,7 +76,7 @@ public:
 
   /** The over-surface test of point i. */
   bool FloatsOverSurface(std::uint32_t i, Scratch& scratch) const;
-  /** The layer probe of the k-th kept point, along its normal and along the vertices'. */
+  /** The layer probe of the k-th kept point: along its normal, along the vertices', behind it. */
   bool BesideDenserSheet(std::size_t k, Scratch& scratch) const;
 
 private:
@@ -86,6 +89,7 @@ private:
   /** The median cloud spacing over point i's spread, cached per kept point. */
   double SpreadSpacing(std::uint32_t i, std::vector<double>& values) const;
   bool NextToDenserSheet(std::uint32_t i, Scratch& scratch) const;
+  bool BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const;
   bool PartedByGap(std::uint32_t v, std::uint32_t i, std::vector<KdTree::Index>& found) const;
   void ProbeAlongVertexNormals();
 

@@ -211,6 +211,42 @@ double ThinP99(const dmlsbench::GroundTruth& truth,
   return inThin[at];
 }
 
+/** Upper limits for one case with outliers, run with the defaults. */
+struct ClusteredLimits
+{
+  double Surviving, Ratio, TrueLost;
+};
+
+/** The defaults on `model` with 2 % uniform + 1 % clustered outliers, checked against `limits`. */
+void CheckClusteredCase(const std::string& folder,
+  const std::string& model,
+  const dmlsbench::CaseSpec& spec,
+  const ClusteredLimits& limits)
+{
+  const dmlsbench::GroundTruth truth(folder + "/" + model + ".off");
+  const dmlsbench::NoisyCase noisy = truth.Make(WithOutliers(spec));
+  const Measure m = RunDelaunayMLS(truth, noisy, Parameters(0));
+  char name[96];
+  std::snprintf(name,
+    sizeof(name),
+    "%s %zuK sigma %g %%",
+    model.c_str(),
+    spec.Samples / 1000,
+    100.0 * spec.NoiseFraction);
+  std::printf("%s, clustered outliers: surviving %.3f, ratio %.3f, true points lost %.4f\n",
+    name,
+    m.ClusteredSurviving,
+    m.Ratio,
+    m.TrueLost);
+  const std::string prefix(name);
+  Check(m.ClusteredSurviving <= limits.Surviving,
+    prefix + ": clustered surviving",
+    m.ClusteredSurviving,
+    limits.Surviving);
+  Check(m.Ratio <= limits.Ratio, prefix + ": RMS ratio", m.Ratio, limits.Ratio);
+  Check(m.TrueLost <= limits.TrueLost, prefix + ": true points lost", m.TrueLost, limits.TrueLost);
+}
+
 /** The side labelling with outliers in open space (elephant and armadillo, 15K). */
 void CheckInwardNormals(const std::string& folder)
 {
@@ -313,10 +349,13 @@ void CheckModel(const std::string& folder, const std::string& model)
     model + ": uniform surviving, move test / without");
 
   // A clustered group pushed 5-10 sigma off one region is a second sheet:
-  // without the sparse-layer test it reaches the preliminary surface (ratio
-  // 0.513 / 0.508, 15 % / 15 % surviving; 0.516 / 0.513 and 19 % / 14 % while
-  // the sparse points were triangulated); the test leaves it out (0.474 /
-  // 0.437, 9 % / 2 %, no true point lost). On its own the residual test at 1.1
+  // without the sparse-layer test it reaches the preliminary surface, and
+  // the test leaves it out. The layer probe behind the points catches much of
+  // the same group, so the two are compared with the probe off: ratio 0.574 /
+  // 0.603 without the test, 0.476 / 0.428 with it (37 % / 38 % and 14 % / 3 %
+  // surviving, 0.07 % / 0.04 % of the true points lost); with the probe 0.443
+  // / 0.445 and 0.435 / 0.423 (12 % / 6 % and 7 % / 2 %). On its own the
+  // residual test at 1.1
   // drops the group's thickest parts (0.503 / 0.501, 13 % / 13 %).
   // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.45 / 0.42,
   // clustered surviving 7 % / 2 %, true points lost 1.4 % / 0.7 %
@@ -325,15 +364,26 @@ void CheckModel(const std::string& folder, const std::string& model)
   const dmlsbench::NoisyCase clustered = truth.Make(spec);
   const Measure kept = RunDelaunayMLS(truth, clustered, Parameters(0));
   const auto [f, floatingSameForThreads] = RunOnOneAndTwoThreads(truth, clustered, true);
+  dmls::PipelineParameters noProbe = Parameters(0);
+  noProbe.Mls.LayerProbeVotes = 0;
+  dmls::PipelineParameters noProbeNoLayer = noProbe;
+  noProbeNoLayer.Cocone.SparseLayerFactor = 0.0;
+  const Measure layerAlone = RunDelaunayMLS(truth, clustered, noProbe);
+  const Measure neitherLayerTest = RunDelaunayMLS(truth, clustered, noProbeNoLayer);
+  PrintComparison(model + ": clustered outliers, sparse-layer test (no layer probe)",
+    layerAlone,
+    neitherLayerTest);
+  CheckRelative(layerAlone.ClusteredSurviving,
+    neitherLayerTest.ClusteredSurviving,
+    0.7,
+    model + ": clustered surviving, sparse-layer test / without");
+  CheckRelative(layerAlone.Ratio,
+    neitherLayerTest.Ratio,
+    0.95,
+    model + ": clustered, RMS ratio, sparse-layer test / without");
   const Measure noLayer =
     RunDelaunayMLS(truth, clustered, WithCocone(&dmls::CoconeParameters::SparseLayerFactor, 0.0));
   PrintComparison(model + ": clustered outliers, sparse-layer test", kept, noLayer);
-  CheckRelative(kept.ClusteredSurviving,
-    noLayer.ClusteredSurviving,
-    0.7,
-    model + ": clustered surviving, sparse-layer test / without");
-  CheckRelative(
-    kept.Ratio, noLayer.Ratio, 0.95, model + ": clustered, RMS ratio, sparse-layer test / without");
   Check(kept.TrueLost <= 0.005,
     model + ": clustered, sparse-layer test, true points lost",
     kept.TrueLost,
@@ -510,23 +560,18 @@ void CheckLargerClouds(const std::string& folder)
     // Where the group is thick against its spreads (triceratops, 20K points
     // at sigma = 1 %), its points' fitted normals tilt away from the sheet
     // beneath, and a probe along them misses it; the surface vertices beneath
-    // look along their own normals. Measured: clustered surviving 4.0 %
-    // (20 % with the probe along the points' normals alone), ratio 0.446
-    // (0.532), true points lost 0.04 %.
-    const dmlsbench::GroundTruth truth(folder + "/triceratops.off");
-    const dmlsbench::NoisyCase thick = truth.Make(WithOutliers(Spec(20000, 0.01, 1)));
-    const Measure m = RunDelaunayMLS(truth, thick, Parameters(0));
-    std::printf("triceratops 20K sigma 1 %%, clustered outliers: surviving %.3f, ratio %.3f, "
-                "true points lost %.4f\n",
-      m.ClusteredSurviving,
-      m.Ratio,
-      m.TrueLost);
-    Check(m.ClusteredSurviving <= 0.08,
-      "triceratops 20K sigma 1 %: clustered surviving",
-      m.ClusteredSurviving,
-      0.08);
-    Check(m.Ratio <= 0.48, "triceratops 20K sigma 1 %: RMS ratio", m.Ratio, 0.48);
-    Check(m.TrueLost <= 0.003, "triceratops 20K sigma 1 %: true points lost", m.TrueLost, 0.003);
+    // look along their own normals. Measured: clustered surviving 3.0 %,
+    // ratio 0.422, true points lost 0.06 % (when written 4.0 %, 0.446 and
+    // 0.04 %; with the probe along the points' normals alone 20 % and 0.532).
+    CheckClusteredCase(folder, "triceratops", Spec(20000, 0.01, 1), { 0.08, 0.48, 0.003 });
+  }
+  {
+    // The group's fits pull its points toward the surface beneath, out of the
+    // over-surface test's reach (bunny00, 100K points at sigma = 0.5 %); the
+    // probe behind the points finds the sheet they float over, turned their
+    // way. Measured: clustered surviving 31.7 % (40.9 % without the probe
+    // behind), ratio 0.422 (0.482), true points lost 0.11 % (0.10 %).
+    CheckClusteredCase(folder, "bunny00", Spec(100000, 0.005, 1), { 0.36, 0.45, 0.003 });
   }
   {
     // Thin parts at low noise (bunny00's ears, sigma = 0.25 %, a third of the
