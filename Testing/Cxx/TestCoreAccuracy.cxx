@@ -355,8 +355,8 @@ void CheckModel(const std::string& folder, const std::string& model)
   // 0.603 without the test, 0.476 / 0.428 with it (37 % / 38 % and 14 % / 3 %
   // surviving, 0.07 % / 0.04 % of the true points lost); with the probe 0.443
   // / 0.445 and 0.435 / 0.423 (12 % / 6 % and 7 % / 2 %). On its own the
-  // residual test at 1.1
-  // drops the group's thickest parts (0.503 / 0.501, 13 % / 13 %).
+  // residual test at 1.1 drops the group's thickest parts (0.503 / 0.501,
+  // 13 % / 13 %).
   // RemoveFloatingPoints drops most of it. Measured (15K): ratio 0.45 / 0.42,
   // clustered surviving 7 % / 2 %, true points lost 1.4 % / 0.7 %
   // (triceratops / bunny00).
