@@ -223,7 +223,7 @@ struct MlsParameters
   static constexpr double LayerNormalDensityRatio = 1.4;
   static constexpr double LayerNormalGapShare = 0.12;
   static constexpr double LayerBackRadiusSpacings = 2.0;
-  static constexpr double LayerBackCosine = 0.8;
+  static constexpr double LayerBackCosine = 0.6;
   static constexpr double LayerBackDensityRatio = 1.15;
   /**
    * Drop a kept point whose last fit leaves an RMS residual above this many
