@@ -238,11 +238,13 @@ public:
    * sheet's beneath do not. And it looks behind the point, 4 to 12 widths
    * against its outward normal, within 2 widths or twice its spacing of the
    * line and no farther from it than behind: a point goes when that many
-   * vertices there turn its way (normals within 53 degrees of its own), none
-   * turned away lies nearer, it is 1.15 times sparser than their median and
-   * a gap parts it from them. Behind a surface point lies the solid, whose
-   * far face turns the other way; behind a floating group lies the surface
-   * it floats over. Needs what OverSurfaceVotes needs.
+   * vertices there turn its way (normals within 53 degrees of its own, or
+   * of the mean of those turned its way by less when that many are and its
+   * own fit tilts), none turned away lies nearer, it is 1.15 times
+   * sparser than their median and a gap parts it from them. Behind a surface
+   * point lies the solid, whose far face turns the other way; behind a
+   * floating group lies the surface it floats over. Needs what
+   * OverSurfaceVotes needs.
    */
   vtkSetClampMacro(LayerProbeVotes, int, 0, 64);
   vtkGetMacro(LayerProbeVotes, int);

@@ -205,7 +205,9 @@ struct MlsParameters
    * widths or LayerBackRadiusSpacings of its 5-nearest spacing of its normal
    * line and no farther from it than behind, with normals within
    * LayerBackCosine of its own and nearer than any vertex whose normal
-   * opposes its own, its spacing is LayerBackDensityRatio times their median
+   * opposes its own (where its own fit tilts, this many vertices there
+   * turned its way by less, the probe runs again along their mean normal),
+   * its spacing is LayerBackDensityRatio times their median
    * and a gap parts it from this many of them (as above). Behind a surface
    * point lies the solid, whose far face turns the other way; behind a layer
    * lies the sheet it floats over, turned its way; the two faces of a thin

@@ -180,17 +180,17 @@ bool SideTests::BesideDenserSheet(std::size_t k, Scratch& scratch) const
       this->BacksOntoDenserSheet(i, scratch));
 }
 
-// The vertices behind the input position, in one range query around the
-// middle of the span. The sideways reach follows the spacing too: where the
-// noise is thin against the spacing, a few widths hold no vertex. Each vertex
-// lies more behind than beside, as SideOf asks: a curved sheet's own vertices
-// sag behind its points only far sideways.
-bool SideTests::BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const
+// The vertices behind the input position along `axis`, in one range query
+// around the middle of the span. The sideways reach follows the spacing too:
+// where the noise is thin against the spacing, a few widths hold no vertex.
+// Each vertex lies more behind than beside, as SideOf asks: a curved sheet's
+// own vertices sag behind its points only far sideways.
+void SideTests::GatherBehind(std::uint32_t i,
+  const Vec3& axis,
+  Scratch& scratch,
+  Vec3& tiltedNormals,
+  std::size_t& tiltedCount) const
 {
-  if (!this->HasNormal(i))
-  {
-    return false;
-  }
   const auto& current = this->In.Smoothed;
   const auto& normals = this->In.Normals;
   const double width = this->Limit / this->Parameters.MaximumMoveNoiseWidths;
@@ -200,12 +200,14 @@ bool SideTests::BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const
     MlsParameters::LayerBackRadiusSpacings * (*this->AllSpacing)[i]);
   const double half = 0.5 * (farthest - nearest);
   const Vec3& point = this->In.Points[i];
-  const Vec3 back = -1.0 * normals[i];
+  const Vec3 back = -1.0 * axis;
   this->In.SurfaceTree.WithinRadiusUnordered(point + (0.5 * (nearest + farthest)) * back,
     std::sqrt(half * half + lateral * lateral),
     scratch.Hits);
   double opposed = std::numeric_limits<double>::infinity();
   scratch.Behind.clear();
+  tiltedNormals = Vec3{ 0.0, 0.0, 0.0 };
+  tiltedCount = 0;
   for (KdTree::Index h : scratch.Hits)
   {
     const std::uint32_t v = this->In.SurfaceVertices[h];
@@ -221,7 +223,7 @@ bool SideTests::BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const
     {
       continue;
     }
-    const double cosine = Dot(normals[v], normals[i]);
+    const double cosine = Dot(normals[v], axis);
     if (cosine < -MlsParameters::LayerBackCosine)
     {
       opposed = std::min(opposed, depth);
@@ -230,13 +232,35 @@ bool SideTests::BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const
     {
       scratch.Behind.emplace_back(depth, h);
     }
+    else if (cosine > 0.0)
+    {
+      tiltedNormals = tiltedNormals + normals[v];
+      ++tiltedCount;
+    }
   }
   // Only the sheet before the first one turned away: beyond it lies another part.
   const auto beyond = std::remove_if(scratch.Behind.begin(),
     scratch.Behind.end(),
     [opposed](const std::pair<double, KdTree::Index>& hit) { return !(hit.first < opposed); });
   scratch.Behind.erase(beyond, scratch.Behind.end());
+}
+
+bool SideTests::BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const
+{
+  if (!this->HasNormal(i))
+  {
+    return false;
+  }
   const auto votes = static_cast<std::size_t>(this->Parameters.LayerProbeVotes);
+  Vec3 tilted;
+  std::size_t tiltedCount = 0;
+  this->GatherBehind(i, this->In.Normals[i], scratch, tilted, tiltedCount);
+  if (scratch.Behind.size() < votes && tiltedCount >= votes && Norm(tilted) > 0.0)
+  {
+    // A layer's own fits tilt it (a slab fitted at a slant); the sheet beneath
+    // keeps a normal of its own: probe again along the mean of theirs.
+    this->GatherBehind(i, (1.0 / Norm(tilted)) * tilted, scratch, tilted, tiltedCount);
+  }
   if (scratch.Behind.size() < votes)
   {
     return false;

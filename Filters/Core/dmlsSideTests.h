@@ -89,6 +89,16 @@ private:
   /** The median cloud spacing over point i's spread, cached per kept point. */
   double SpreadSpacing(std::uint32_t i, std::vector<double>& values) const;
   bool NextToDenserSheet(std::uint32_t i, Scratch& scratch) const;
+  /**
+   * Into scratch.Behind, the surface vertices behind point i along `axis`
+   * turned its way and nearer than any turned away; `tiltedNormals` sums the
+   * normals of those turned its way by less (tiltedCount of them).
+   */
+  void GatherBehind(std::uint32_t i,
+    const Vec3& axis,
+    Scratch& scratch,
+    Vec3& tiltedNormals,
+    std::size_t& tiltedCount) const;
   bool BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const;
   bool PartedByGap(std::uint32_t v, std::uint32_t i, std::vector<KdTree::Index>& found) const;
   void ProbeAlongVertexNormals();

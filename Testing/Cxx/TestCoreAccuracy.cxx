@@ -574,11 +574,13 @@ void CheckLargerClouds(const std::string& folder)
     CheckClusteredCase(folder, "bunny00", Spec(100000, 0.005, 1), { 0.36, 0.45, 0.003 });
   }
   {
-    // At low noise the group's fits tilt it against the sheet beneath more
-    // than the probe behind the points allowed at first (37 degrees): bunny00,
-    // 20K at sigma = 0.25 %. Measured with 53 degrees: clustered surviving
-    // 11.0 % (14.5 % at 37), ratio 0.455 (0.464), true points lost 0.06 % (0.03 %).
-    CheckClusteredCase(folder, "bunny00", Spec(20000, 0.0025, 1), { 0.125, 0.46, 0.003 });
+    // At low noise the group's fits tilt it against the sheet beneath
+    // (bunny00, 20K at sigma = 0.25 %): the probe behind the points takes
+    // normals within 53 degrees of the point's, and where more of them turn
+    // less its way it probes again along their mean. Measured: clustered
+    // surviving 6.5 % (11.0 % without the second probe, 14.5 % within 37
+    // degrees alone), ratio 0.441 (0.455, 0.464), true points lost 0.07 %.
+    CheckClusteredCase(folder, "bunny00", Spec(20000, 0.0025, 1), { 0.09, 0.45, 0.003 });
   }
   {
     // Thin parts at low noise (bunny00's ears, sigma = 0.25 %, a third of the
