@@ -207,14 +207,13 @@ struct MlsParameters
    * LayerBackCosine of its own and nearer than any vertex whose normal
    * opposes its own (where its own fit tilts, this many vertices there
    * turned its way by less, the probe runs again along their mean normal),
-   * its spacing is LayerBackDensityRatio times their median
-   * and a gap parts it from this many of them (as above). Behind a surface
-   * point lies the solid, whose far face turns the other way; behind a layer
-   * lies the sheet it floats over, turned its way; the two faces of a thin
-   * part over another part come closer than the noise and count twice the
-   * density, and the sparse tail of a thick band has its own points between
-   * it and its sheet. Needs what the over-surface test needs. Measured in
-   * the README.
+   * its spacing is LayerBackDensityRatio times their median and a gap parts
+   * it from this many of them (as above). Behind a surface point lies the
+   * solid, whose far face turns the other way; behind a layer lies the sheet
+   * it floats over, turned its way; the two faces of a thin part over another
+   * part come closer than the noise and count twice the density, and the
+   * sparse tail of a thick band has its own points between it and its sheet.
+   * Needs what the over-surface test needs. Measured in the README.
    */
   int LayerProbeVotes = 3;
   static constexpr double LayerProbeNearWidths = 3.0;

@@ -259,7 +259,8 @@ bool SideTests::BacksOntoDenserSheet(std::uint32_t i, Scratch& scratch) const
   {
     // A layer's own fits tilt it (a slab fitted at a slant); the sheet beneath
     // keeps a normal of its own: probe again along the mean of theirs.
-    this->GatherBehind(i, (1.0 / Norm(tilted)) * tilted, scratch, tilted, tiltedCount);
+    const Vec3 sheetNormal = (1.0 / Norm(tilted)) * tilted;
+    this->GatherBehind(i, sheetNormal, scratch, tilted, tiltedCount);
   }
   if (scratch.Behind.size() < votes)
   {

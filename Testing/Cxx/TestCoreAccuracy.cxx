@@ -569,8 +569,9 @@ void CheckLargerClouds(const std::string& folder)
     // The group's fits pull its points toward the surface beneath, out of the
     // over-surface test's reach (bunny00, 100K points at sigma = 0.5 %); the
     // probe behind the points finds the sheet they float over, turned their
-    // way. Measured: clustered surviving 31.7 % (40.9 % without the probe
-    // behind), ratio 0.422 (0.482), true points lost 0.11 % (0.10 %).
+    // way. Measured: clustered surviving 30.2 %, ratio 0.415, true points
+    // lost 0.12 % (when written 31.7 %, 0.422 and 0.11 %; without the probe
+    // behind 40.9 %, 0.482 and 0.10 %).
     CheckClusteredCase(folder, "bunny00", Spec(100000, 0.005, 1), { 0.36, 0.45, 0.003 });
   }
   {
