@@ -687,6 +687,21 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
             f->SetMaximumResidualNoiseWidths(x);
           } },
+        { "--detail-variance-ratio",
+          nullptr,
+          "R",
+          "keep detail the fits flatten: where the offsets of a point's 64 nearest smoothed "
+          "neighbours from their fits vary by more than R times the cloud's median, the point "
+          "keeps the excess share of its offset (only where the noise is below 1.3 spacings); "
+          "0 = off",
+          "DetailVarianceRatio",
+          [](Filter* f) { return Shown(f->GetDetailVarianceRatio()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
+            f->SetDetailVarianceRatio(x);
+          } },
         { "--minimum-spread-size",
           nullptr,
           "N",

@@ -116,6 +116,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "residualnoise", [](auto& q, double x) { q.Mls.MaximumResidualNoiseWidths = x; } },
       { "movenoise", [](auto& q, double x) { q.Mls.MaximumMoveNoiseWidths = x; } },
       { "isolatedmove", [](auto& q, double x) { q.Mls.IsolatedMoveNoiseWidths = x; } },
+      { "detailvariance", [](auto& q, double x) { q.Mls.DetailVarianceRatio = x; } },
       { "oversurface", [](auto& q, double x) { q.Mls.OverSurfaceVotes = static_cast<int>(x); } },
       { "layerprobe", [](auto& q, double x) { q.Mls.LayerProbeVotes = static_cast<int>(x); } },
       { "keepnoise", [](auto& q, double x) { q.Mls.KeepNoiseWidths = x; } },

@@ -23,8 +23,11 @@
  * Each kept point is projected onto a
  * plane + polynomial fitted, with the Box (0/1) or Gaussian kernel, to its
  * spread: its 1-ring (ONE_RING) or the kept points within its spread radius
- * (BALL, default). NumberOfPasses Jacobi passes are made. Normals are oriented
- * outward when input 0 carries the classifier's `InsideDirection` array.
+ * (BALL, default). NumberOfPasses Jacobi passes are made. Where the noise is
+ * thinner than 1.3 spacings, a point whose neighbours' offsets from their fits
+ * vary more than DetailVarianceRatio times the cloud's median keeps the excess
+ * share of its own offset. Normals are oriented outward when input 0 carries
+ * the classifier's `InsideDirection` array.
  *
  * Output ports: 0 "Smoothed Points" (as vtkDelaunayMLSSmoothing port 0),
  * 1 "Smoothed Surface" (input 1's connectivity, smoothed vertices),
@@ -265,6 +268,21 @@ public:
 
   ///@{
   /**
+   * Keep detail the fits flatten (default 1.5; 0 = off, the paper): where
+   * the offsets of a point's 64 nearest neighbours on the smoothed surface
+   * from their fits (along the normals) vary by more than this times the
+   * median over the cloud, the point keeps the excess share of its own
+   * offset, a Wiener shrink. Noise varies alike everywhere; detail flattened
+   * by a fit varies more. Applies only where the estimated noise is below
+   * 1.3 spacings: there each fit spans many noise widths, so its bias can
+   * exceed the noise.
+   */
+  vtkSetClampMacro(DetailVarianceRatio, double, 0.0, 100.0);
+  vtkGetMacro(DetailVarianceRatio, double);
+  ///@}
+
+  ///@{
+  /**
    * Fewest points of a ball spread, the nearest to its centre (default 20;
    * 0 = off), raised where the noise is thick (see SpreadFloorNoiseFactor).
    */
@@ -344,6 +362,7 @@ protected:
   int OverSurfaceVotes = 4;
   int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;
+  double DetailVarianceRatio = 1.5;
   int MinimumSpreadSize = 20;
   double SpreadFloorNoiseFactor = 34.0;
   bool RemoveFloatingPoints = false;

@@ -159,6 +159,7 @@ dmls::MlsParameters MlsParametersOf(Filter& filter)
   parameters.OverSurfaceVotes = filter.GetOverSurfaceVotes();
   parameters.LayerProbeVotes = filter.GetLayerProbeVotes();
   parameters.MaximumResidualNoiseWidths = filter.GetMaximumResidualNoiseWidths();
+  parameters.DetailVarianceRatio = filter.GetDetailVarianceRatio();
   parameters.MinimumSpreadSize = filter.GetMinimumSpreadSize();
   parameters.SpreadFloorNoiseFactor = filter.GetSpreadFloorNoiseFactor();
   parameters.RemoveFloatingPoints = filter.GetRemoveFloatingPoints();
@@ -194,6 +195,7 @@ void PrintMlsProperties(ostream& os, vtkIndent indent, Filter& filter)
   os << indent << "OverSurfaceVotes: " << filter.GetOverSurfaceVotes() << "\n";
   os << indent << "LayerProbeVotes: " << filter.GetLayerProbeVotes() << "\n";
   os << indent << "MaximumResidualNoiseWidths: " << filter.GetMaximumResidualNoiseWidths() << "\n";
+  os << indent << "DetailVarianceRatio: " << filter.GetDetailVarianceRatio() << "\n";
   os << indent << "MinimumSpreadSize: " << filter.GetMinimumSpreadSize() << "\n";
   os << indent << "SpreadFloorNoiseFactor: " << filter.GetSpreadFloorNoiseFactor() << "\n";
   os << indent << "RemoveFloatingPoints: " << (filter.GetRemoveFloatingPoints() ? "On" : "Off")

@@ -30,7 +30,10 @@
  *    vertices, but not three times as far (a group floating over the
  *    surface), or as far off LayerProbeVotes vertices of a denser sheet along
  *    its normal or theirs, or behind it and turned its way (a group that is a
- *    sheet of its own).
+ *    sheet of its own). Where the noise is thinner than 1.3 spacings, a point
+ *    whose neighbours' offsets from their fits vary more than
+ *    DetailVarianceRatio times the cloud's median keeps the excess share of
+ *    its own offset (detail the fit flattens).
  *
  * The triangulation of the points is built once.
  *
@@ -514,6 +517,21 @@ public:
 
   ///@{
   /**
+   * Keep detail the fits flatten (default 1.5; 0 = off, the paper): where
+   * the offsets of a point's 64 nearest neighbours on the smoothed surface
+   * from their fits (along the normals) vary by more than this times the
+   * median over the cloud, the point keeps the excess share of its own
+   * offset, a Wiener shrink. Noise varies alike everywhere; detail flattened
+   * by a fit varies more. Applies only where the estimated noise is below
+   * 1.3 spacings: there each fit spans many noise widths, so its bias can
+   * exceed the noise.
+   */
+  vtkSetClampMacro(DetailVarianceRatio, double, 0.0, 100.0);
+  vtkGetMacro(DetailVarianceRatio, double);
+  ///@}
+
+  ///@{
+  /**
    * Extend a ball spread holding fewer points to this many nearest ones
    * (default 20; 0 = off), or more where the noise is thick (see
    * SpreadFloorNoiseFactor). At low noise the preliminary surface's edges are
@@ -659,6 +677,7 @@ protected:
   int OverSurfaceVotes = 4;
   int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;
+  double DetailVarianceRatio = 1.5;
   int MinimumSpreadSize = 20;
   double SpreadFloorNoiseFactor = 34.0;
   bool RemoveFloatingPoints = false;

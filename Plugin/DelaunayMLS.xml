@@ -189,6 +189,10 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Drop a kept point, to Outliers, when its last fit leaves an RMS residual above this many estimated noise widths (default 0 = off, the paper; 1.1 measured best on closed scans; needs Number Of Passes of 2 or more). The last pass fits the positions the pass before smoothed: a sheet of samples leaves a fraction of the noise (a median of 0.2 to 0.3 noise widths), a thick, sparse layer of outliers off the surface (a clustered group, a ghost layer) several times that; so do tree canopies in aerial scans, which is why it is off by default. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="DetailVarianceRatio" command="SetDetailVarianceRatio" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Keep detail the fits flatten (default 1.5; 0 = off, the paper). Where the offsets of a point's 64 nearest neighbours on the smoothed surface from their fits, along the normals, vary by more than this times the median over the cloud, the point keeps the excess share of its own offset instead of landing on its fit (a Wiener shrink). Noise varies alike everywhere; fine detail that a fit flattens varies more. Applies only where the estimated noise is below 1.3 spacings: there each fit spans many noise widths, so its bias can exceed the noise, while where the noise is wider the fits follow the detail and the excess comes from parts thinner than the noise.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>
         <Documentation>Extend a ball spread holding fewer points to this many nearest ones (default 20; 0 = off; otherwise at least 6 and at most Maximum Spread Size), or to more where the noise is thick (Spread Floor Noise Factor). At low noise the preliminary surface has short edges, and a ball of the spread radius holds too few points to smooth.</Documentation>
@@ -236,7 +240,7 @@ defaults need no tuning; advanced properties expose the paper's literal reading.
         <Property name="SpreadMode"/><Property name="SpreadScale"/><Property name="SpreadCenter"/><Property name="Kernel"/>
         <Property name="KeepRule"/><Property name="PolynomialDegree"/><Property name="NumberOfPasses"/>
         <Property name="MinimumPointsQuadratic"/><Property name="MinimumPointsPlane"/>
-        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MaximumMoveNoiseWidths"/><Property name="IsolatedMoveNoiseWidths"/><Property name="OverSurfaceVotes"/><Property name="LayerProbeVotes"/><Property name="MaximumResidualNoiseWidths"/><Property name="MinimumSpreadSize"/><Property name="SpreadFloorNoiseFactor"/>
+        <Property name="RadiusClamp"/><Property name="ResidualThreshold"/><Property name="SameSideTolerance"/><Property name="SheetGapRatio"/><Property name="SheetGapNoiseWidths"/><Property name="MaximumSpreadSize"/><Property name="SpreadSizeNoiseFactor"/><Property name="KeepNoiseWidths"/><Property name="MaximumMoveNoiseWidths"/><Property name="IsolatedMoveNoiseWidths"/><Property name="OverSurfaceVotes"/><Property name="LayerProbeVotes"/><Property name="MaximumResidualNoiseWidths"/><Property name="DetailVarianceRatio"/><Property name="MinimumSpreadSize"/><Property name="SpreadFloorNoiseFactor"/>
         <Property name="RemoveFloatingPoints"/>
       </PropertyGroup>
       <PropertyGroup label="Outputs">
@@ -490,6 +494,10 @@ Surface.
       <DoubleVectorProperty name="MaximumResidualNoiseWidths" command="SetMaximumResidualNoiseWidths" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Drop a kept point, to Outliers, when its last fit leaves an RMS residual above this many estimated noise widths (default 0 = off, the paper; 1.1 measured best on closed scans; needs Number Of Passes of 2 or more). The last pass fits the positions the pass before smoothed: a sheet of samples leaves a fraction of the noise (a median of 0.2 to 0.3 noise widths), a thick, sparse layer of outliers off the surface (a clustered group, a ghost layer) several times that; so do tree canopies in aerial scans, which is why it is off by default. The estimate is the field data EstimatedNoise of Smoothed Points.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="DetailVarianceRatio" command="SetDetailVarianceRatio" number_of_elements="1" default_values="1.5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Keep detail the fits flatten (default 1.5; 0 = off, the paper). Where the offsets of a point's 64 nearest neighbours on the smoothed surface from their fits, along the normals, vary by more than this times the median over the cloud, the point keeps the excess share of its own offset instead of landing on its fit (a Wiener shrink). Noise varies alike everywhere; fine detail that a fit flattens varies more. Applies only where the estimated noise is below 1.3 spacings: there each fit spans many noise widths, so its bias can exceed the noise, while where the noise is wider the fits follow the detail and the excess comes from parts thinner than the noise.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MinimumSpreadSize" command="SetMinimumSpreadSize" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1000000"/>

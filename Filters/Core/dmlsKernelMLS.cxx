@@ -23,6 +23,10 @@ namespace dmls
 {
 namespace
 {
+/** The neighbours whose offsets from their fits measure a point's variance, and the fewest. */
+constexpr std::size_t DetailNeighbors = 64;
+constexpr std::size_t MinimumDetailPoints = 8;
+
 /**
  * How far each kept point moved, and per kept point 1.4826 x the median of
  * that over its spread: a robust scale of the noise where it lies.
@@ -149,6 +153,8 @@ private:
   void RemoveFailedPoints();
   /** The normals' orientation (unless it ran before the tests) and the floating-point test. */
   void OrientAndRemoveFloatingPoints();
+  /** Where offsets from the fits vary more than noise does, a point keeps part of its own. */
+  void KeepDetailAboveNoise();
   /** Every point removed by any test leaves unmoved, without a fit. */
   void Finish();
 
@@ -272,6 +278,7 @@ MlsResult DelaunayKernelRun::Execute()
     this->FitLaterPasses();
     this->RemoveFailedPoints();
     this->OrientAndRemoveFloatingPoints();
+    this->KeepDetailAboveNoise();
     this->Finish();
   }
   return std::move(this->Result);
@@ -955,6 +962,78 @@ void DelaunayKernelRun::OrientAndRemoveFloatingPoints()
           result.Kept[nodes[a]] = 0;
         }
       }
+    }
+  }
+}
+
+// A Wiener shrink of each offset along its normal: where the offsets of a
+// point's nearest neighbours on the smoothed surface vary by s^2, more than
+// DetailVarianceRatio times the cloud's median sigma^2, the excess is surface
+// the fits cannot follow, so the point keeps the share
+// (s^2 - ratio sigma^2) / s^2 of its offset. Where offsets vary as noise does
+// the projection stays whole. Only where the noise is thinner than
+// DetailNoiseSpacingLimit spacings (MlsParameters).
+void DelaunayKernelRun::KeepDetailAboveNoise()
+{
+  const double ratio = this->Parameters.DetailVarianceRatio;
+  MlsResult& result = this->Result;
+  const std::vector<Vec3>& points = this->Points;
+  std::vector<std::uint32_t> fitted;
+  std::vector<Vec3> smoothed;
+  for (std::uint32_t i : this->KeptIndices)
+  {
+    if (result.Kept[i] && this->HasNormal(i))
+    {
+      fitted.push_back(i);
+      smoothed.push_back(result.Positions[i]);
+    }
+  }
+  const NoiseEstimate& noise = this->Noise;
+  if (!(ratio > 0.0) || fitted.size() < MinimumDetailPoints || !(noise.Spacing > 0.0) ||
+    !(noise.Noise < MlsParameters::DetailNoiseSpacingLimit * noise.Spacing))
+  {
+    return;
+  }
+  std::vector<double> offset(fitted.size());
+  for (std::size_t a = 0; a < fitted.size(); ++a)
+  {
+    const std::uint32_t i = fitted[a];
+    offset[a] = Dot(points[i] - smoothed[a], result.Normals[i]);
+  }
+  // Neighbours on the smoothed surface: a disc of it, not a slab of the band.
+  const KdTree tree(smoothed, this->Parameters.Threads);
+  std::vector<double> variance(fitted.size(), 0.0);
+  ParallelFor(fitted.size(),
+    this->Parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::pair<double, KdTree::Index>> nearest;
+      for (std::size_t a = begin; a < end; ++a)
+      {
+        tree.KNearest(smoothed[a], DetailNeighbors, nearest);
+        double sum = 0.0;
+        for (const auto& hit : nearest)
+        {
+          sum += offset[hit.second] * offset[hit.second];
+        }
+        variance[a] = sum / static_cast<double>(nearest.size());
+      }
+    },
+    SubRange(this->Progress, 0.995, 1.0));
+  std::vector<double> sorted = variance;
+  const double noiseVariance = Median(sorted);
+  if (!(noiseVariance > 0.0))
+  {
+    return;
+  }
+  for (std::size_t a = 0; a < fitted.size(); ++a)
+  {
+    const double v = variance[a];
+    if (v > ratio * noiseVariance)
+    {
+      const std::uint32_t i = fitted[a];
+      result.Positions[i] =
+        smoothed[a] + (offset[a] * (v - ratio * noiseVariance) / v) * result.Normals[i];
     }
   }
 }

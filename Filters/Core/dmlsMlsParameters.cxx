@@ -50,6 +50,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("SpreadFloorNoiseFactor must lie in [0, 1000]");
   }
+  if (!(this->DetailVarianceRatio >= 0.0 && this->DetailVarianceRatio <= 100.0))
+  {
+    throw InvalidParameterError("DetailVarianceRatio must lie in [0, 100]");
+  }
   if (!(this->IsolatedMoveNoiseWidths >= 0.0 && this->IsolatedMoveNoiseWidths <= 100.0))
   {
     throw InvalidParameterError("IsolatedMoveNoiseWidths must lie in [0, 100]");

@@ -236,6 +236,20 @@ struct MlsParameters
    * residuals too (README); 1.1 is the measured choice for closed scans.
    */
   double MaximumResidualNoiseWidths = 0.0;
+  /**
+   * Where the offsets of a point's 64 nearest neighbours on the smoothed
+   * surface from their fits (along the normals, after every pass and test)
+   * vary by more than this times the median over the cloud, the point keeps
+   * the excess share of its own offset instead of landing on its fit (a
+   * Wiener shrink; 0 = off, the paper). Noise varies alike everywhere; fine
+   * detail that a fit flattens varies more. Only where the noise lies below
+   * DetailNoiseSpacingLimit spacings: there each fit spans a disc many noise
+   * widths wide, so its bias can exceed the noise; where the noise is wider
+   * the fits follow the detail, and the excess comes from parts thinner than
+   * the noise, where keeping offsets brings noise back. Measured in the README.
+   */
+  double DetailVarianceRatio = 1.5;
+  static constexpr double DetailNoiseSpacingLimit = 1.3;
   bool DropOutliers = true;
   /** The cloud's noise when already estimated (EstimateNoise); Noise 0 = estimate it here. */
   NoiseEstimate KnownNoise;

@@ -278,9 +278,9 @@ void CheckModel(const std::string& folder, const std::string& model)
   dmlsbench::CaseSpec spec = Spec(15000, 0.005, 3);
   const dmlsbench::NoisyCase clean = truth.Make(spec);
   const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, clean);
-  // Measured at 15K points: 0.402 / 0.411 (triceratops / bunny00; 0.440 / 0.421 with the
-  // floor fixed at 20 points, 0.49-0.50 before ball spreads had one); k-NN MLS at its best
-  // k (40): 0.427 / 0.431.
+  // Measured at 15K points: 0.395 / 0.406 (triceratops / bunny00; 0.402 / 0.411 with every
+  // point projected onto its fit, 0.440 / 0.421 with the floor fixed at 20 points, 0.49-0.50
+  // before ball spreads had one); k-NN MLS at its best k (40): 0.427 / 0.431.
   Check(m.Ratio <= 0.5, model + ": noise only, RMS ratio", m.Ratio, 0.5);
   Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
   // Measured: 3.1 % (triceratops), 1.2 % (bunny00) of the normals point inward.
@@ -300,11 +300,27 @@ void CheckModel(const std::string& folder, const std::string& model)
   CheckRelative(
     m.Ratio, fixedFloor.Ratio, 0.99, model + ": noise only, ratio, raised / fixed floor");
 
+  // Detail kept where the offsets of a point's neighbours vary more than noise
+  // does (here the noise is about a spacing thick, under the 1.3 spacings that
+  // switch it on). Measured: 0.983x / 0.988x.
+  const Measure flattened =
+    RunDelaunayMLS(truth, clean, WithMls(&dmls::MlsParameters::DetailVarianceRatio, 0.0));
+  PrintComparison(model + ": noise only, detail kept / all projected", m, flattened);
+  CheckRelative(
+    m.Ratio, flattened.Ratio, 0.995, model + ": noise only, ratio, detail kept / all projected");
+
   // Orientation where the noisy band is thicker than the spacing (sigma = 1 %).
   // Measured: 8.2 % and 3.5 % inward (per-point inside directions alone: 19 % and 35 %).
   spec.NoiseFraction = 0.01;
   const Measure rough = RunDelaunayMLS(truth, truth.Make(spec), Parameters(0));
   Check(rough.Inward <= 0.12, model + ": sigma 1 %, normals pointing inward", rough.Inward, 0.12);
+  // The noise is 1.64 / 1.33 spacings thick here (over 1.3): every point lands on its fit.
+  const Measure roughFlattened = RunDelaunayMLS(
+    truth, truth.Make(spec), WithMls(&dmls::MlsParameters::DetailVarianceRatio, 0.0));
+  Check(rough.Ratio == roughFlattened.Ratio,
+    model + ": sigma 1 %, ratio the same without the detail step",
+    rough.Ratio,
+    roughFlattened.Ratio);
   spec.NoiseFraction = 0.005;
 
   spec.UniformOutliers = 0.02;
