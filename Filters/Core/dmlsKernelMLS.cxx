@@ -1003,7 +1003,8 @@ void DelaunayKernelRun::KeepDetailAboveNoise()
   // Neighbours on the smoothed surface: a disc of it, not a slab of the band.
   const KdTree tree(smoothed, this->Parameters.Threads);
   std::vector<double> variance(fitted.size(), 0.0);
-  ParallelFor(fitted.size(),
+  ParallelFor(
+    fitted.size(),
     this->Parameters.Threads,
     [&](std::size_t begin, std::size_t end)
     {
