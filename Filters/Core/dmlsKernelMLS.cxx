@@ -23,7 +23,7 @@ namespace dmls
 {
 namespace
 {
-/** The neighbours whose offsets from their fits measure a point's variance, and the fewest. */
+/** The detail step: the neighbours whose offsets give a point's variance; the fewest points. */
 constexpr std::size_t DetailNeighbors = 64;
 constexpr std::size_t MinimumDetailPoints = 8;
 
@@ -989,7 +989,8 @@ void DelaunayKernelRun::KeepDetailAboveNoise()
     }
   }
   const NoiseEstimate& noise = this->Noise;
-  if (!(ratio > 0.0) || fitted.size() < MinimumDetailPoints || !(noise.Spacing > 0.0) ||
+  // An unknown noise (too few points to fit) leaves the step off too.
+  if (!(ratio > 0.0) || fitted.size() < MinimumDetailPoints || !(noise.Noise > 0.0) ||
     !(noise.Noise < MlsParameters::DetailNoiseSpacingLimit * noise.Spacing))
   {
     return;
