@@ -111,7 +111,9 @@ void TestRangeAndNearest(std::mt19937_64& random)
                            : dmls::Vec3{ walker[0] + step(random),
                                walker[1] + step(random),
                                walker[2] + 0.1 * step(random) };
-    const std::size_t k = 1 + static_cast<std::size_t>(q % 8);
+    // Few neighbours and many (the detail step asks for 64).
+    const std::size_t k =
+      q % 5 == 4 ? 40 + static_cast<std::size_t>(q % 30) : 1 + static_cast<std::size_t>(q % 8);
     tree.KNearestNear(walker, k, hinted, q % 3 == 0 ? -1 : q, reach);
     tree.KNearest(walker, k, nearest, q % 3 == 0 ? -1 : q);
     hintedSame = hintedSame && hinted == nearest;
@@ -124,6 +126,41 @@ void TestRangeAndNearest(std::mt19937_64& random)
     "squared distances");
   Expect(nearestSame, "KNearest equals brute force, nearest first, ties by index");
   Expect(cappedSame, "KNearest with a distance bound equals brute force");
+
+  // Ties: on a lattice many points lie at the same distance; the k nearest
+  // break them by index.
+  std::vector<dmls::Vec3> lattice;
+  for (int x = 0; x < 12; ++x)
+  {
+    for (int y = 0; y < 12; ++y)
+    {
+      for (int z = 0; z < 4; ++z)
+      {
+        lattice.push_back(
+          { static_cast<double>(x), static_cast<double>(y), static_cast<double>(z) });
+      }
+    }
+  }
+  const dmls::KdTree latticeTree(lattice);
+  bool tiesSame = true;
+  for (std::size_t q = 0; q < lattice.size(); q += 7)
+  {
+    const std::size_t k = 1 + q % 90;
+    bruteNearest.clear();
+    for (std::size_t i = 0; i < lattice.size(); ++i)
+    {
+      if (i != q)
+      {
+        bruteNearest.emplace_back(
+          dmls::SquaredDistance(lattice[q], lattice[i]), static_cast<dmls::KdTree::Index>(i));
+      }
+    }
+    std::sort(bruteNearest.begin(), bruteNearest.end());
+    latticeTree.KNearest(lattice[q], k, nearest, static_cast<std::int64_t>(q));
+    tiesSame = tiesSame && nearest.size() == k &&
+      std::equal(nearest.begin(), nearest.end(), bruteNearest.begin());
+  }
+  Expect(tiesSame, "KNearest breaks ties by index (lattice, 1-90 neighbours, query excluded)");
 }
 
 // The histogram selections give exactly what a partition gives: the same
