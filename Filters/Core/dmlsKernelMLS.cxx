@@ -976,22 +976,20 @@ void DelaunayKernelRun::OrientAndRemoveFloatingPoints()
 void DelaunayKernelRun::KeepDetailAboveNoise()
 {
   const double ratio = this->Parameters.DetailVarianceRatio;
-  MlsResult& result = this->Result;
-  const std::vector<Vec3>& points = this->Points;
-  std::vector<std::uint32_t> fitted;
-  std::vector<Vec3> smoothed;
-  for (std::uint32_t i : this->KeptIndices)
-  {
-    if (result.Kept[i] && this->HasNormal(i))
-    {
-      fitted.push_back(i);
-      smoothed.push_back(result.Positions[i]);
-    }
-  }
   const NoiseEstimate& noise = this->Noise;
   // An unknown noise (too few points to fit) leaves the step off too.
-  if (!(ratio > 0.0) || fitted.size() < MinimumDetailPoints || !(noise.Noise > 0.0) ||
+  if (!(ratio > 0.0) || !(noise.Noise > 0.0) ||
     !(noise.Noise < MlsParameters::DetailNoiseSpacingLimit * noise.Spacing))
+  {
+    return;
+  }
+  MlsResult& result = this->Result;
+  const std::vector<Vec3>& points = this->Points;
+  // The kept points with a fitted normal; their smoothed positions are final here.
+  std::vector<std::uint32_t> fitted;
+  std::vector<Vec3> smoothed;
+  this->GatherNodes(fitted, smoothed);
+  if (fitted.size() < MinimumDetailPoints)
   {
     return;
   }
