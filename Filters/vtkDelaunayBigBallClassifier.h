@@ -93,7 +93,7 @@ public:
    * marks outer the balls reached from outside through deep intersections;
    * CONFIDENCE (1) propagates in/out confidences across deep and shallow
    * intersections and polar pairs. CONFIDENCE removes most clustered outliers
-   * but loses thin parts whose inner balls are small (see the README).
+   * but loses thin parts whose inner balls are small (see Documentation/measurements.md).
    */
   vtkSetMacro(Labeling, int);
   vtkGetMacro(Labeling, int);

@@ -190,7 +190,7 @@ public:
    * marks outer the balls reached from outside through deep intersections;
    * CONFIDENCE (1) propagates in/out confidences across deep and shallow
    * intersections and polar pairs. CONFIDENCE removes most clustered outliers
-   * but loses thin parts whose inner balls are small (see the README).
+   * but loses thin parts whose inner balls are small (see Documentation/measurements.md).
    */
   vtkSetMacro(Labeling, int);
   vtkGetMacro(Labeling, int);
@@ -563,8 +563,8 @@ public:
    * clustered group of outliers pushed off the surface, or a ghost layer; it
    * also removes about 1 % of the true points where noise and features are of
    * one size, and where the noise is thick against the spacing it multiplies
-   * the time of the MLS stage (about 9x on 400K points; the README gives the
-   * numbers).
+   * the time of the MLS stage (about 9x on 400K points; Documentation/measurements.md
+   * gives the numbers).
    */
   vtkSetMacro(RemoveFloatingPoints, bool);
   vtkGetMacro(RemoveFloatingPoints, bool);

@@ -64,7 +64,7 @@ struct ClassifierParameters
    * space as in a clean cloud. Skipped (every point triangulated, and
    * TraverseSparseCells as before) when more than MaximumLeftOutShare of the
    * points are sparse: that is a sparser part of the scan, not scattered
-   * outliers. Measured in the README.
+   * outliers. Measured in Documentation/measurements.md.
    */
   bool LeaveOutSparsePoints = true;
   static constexpr double MaximumLeftOutShare = 0.1;

@@ -26,13 +26,13 @@ namespace
 {
 constexpr double DegreesToRadians = 3.14159265358979323846 / 180.0;
 /** A sparse layer must be sparse against the points within this many noise
- * widths of it too: the tails of a noisy band are not (measured in the README). */
+ * widths of it too: the tails of a noisy band are not (Documentation/measurements.md). */
 constexpr double SparseLayerNearNoiseWidths = 4.0;
 /** A layer is a small part of a sample (measured: 7-16 % on the benchmark's
  * clouds and scans); more means there is no sheet to be sparser than. */
 constexpr double MaximumSparseLayerShare = 0.3;
 /**
- * The watertight surface's costs (measured in the README on bunny00, elephant
+ * The watertight surface's costs (measured in Documentation/measurements.md on bunny00, elephant
  * and fandisk at 20,000 points): a facet's weight against a cell's lean (1 / 2
  * / 4 / 8: larger cuts thin parts off, smaller leaves sheets across concave
  * gaps), a candidate's share of it, the lean from which a cell's side is sure

@@ -74,7 +74,7 @@ struct CoconeParameters
    * widths: far enough to see the sheet under such a group, mostly too short
    * for trees over the ground of an aerial scan. Skipped, with a warning, when
    * it would take more than 30 % of the sample: then there is no denser sheet.
-   * Measured in the README.
+   * Measured in Documentation/measurements.md.
    */
   double SparseLayerFactor = 1.5;
   double SparseLayerReachNoiseWidths = 10.0;

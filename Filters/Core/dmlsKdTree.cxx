@@ -16,7 +16,7 @@ namespace
 {
 // Leaves are scanned contiguously, so a large leaf costs less than the box
 // tests it saves: the 96-point spreads and 5-nearest spacings of a million
-// points run 10-30 % faster than with 12 (README, speed).
+// points run 10-30 % faster than with 12 (Documentation/measurements.md, speed).
 constexpr std::uint32_t LeafSize = 48;
 
 // Subtrees smaller than this are built on the calling thread.

@@ -368,7 +368,7 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
     result.NoiseToSpacing = noise.Spacing > 0.0 ? noise.Noise / noise.Spacing : 0.0;
   }
   // A band a few spacings thick needs many points to average, a thin one is
-  // smoothed best by few (measured in the README).
+  // smoothed best by few (Documentation/measurements.md).
   if (capFollowsNoise)
   {
     const double wanted =

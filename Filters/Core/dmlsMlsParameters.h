@@ -71,14 +71,14 @@ struct MlsParameters
    * of the points: the RMS residual of a quadratic fit to each one's 128
    * nearest, and the spacing their disc implies. A spread then covers a disc
    * of about 2.5 noise widths: few points where the noise is thin, which
-   * keeps thin parts and high curvature. Measured in the README.
+   * keeps thin parts and high curvature. Measured in Documentation/measurements.md.
    */
   double SpreadSizeNoiseFactor = 20.0;
   /**
    * Keep, besides the points within the spread radius of a surface vertex,
    * those within this many estimated noise widths of one (0 = the spread
    * radius alone, the paper). Where the noise is thick against the spacing the
-   * band's tails reach past the radius. Measured in the README.
+   * band's tails reach past the radius. Measured in Documentation/measurements.md.
    */
   double KeepNoiseWidths = 4.0;
   /**
@@ -96,15 +96,15 @@ struct MlsParameters
    * 128-point noise the cap follows, so a detailed surface under thin noise
    * keeps the small floor its fine parts want, while a band near a spacing
    * thick averages over more points. Above the limit the spread radius
-   * decides: larger floors shrink parts as thin as a spread. Measured in the
-   * README.
+   * decides: larger floors shrink parts as thin as a spread. Measured in
+   * Documentation/measurements.md.
    */
   double SpreadFloorNoiseFactor = 34.0;
   static constexpr double SpreadFloorRaiseLimit = 1.6;
   /**
    * Drop smoothed points that float a few noise widths off a denser sheet of
    * the surface (clustered outliers, ghost layers). Measured: fewer outliers
-   * survive but about 1 % of the true points go with them (README).
+   * survive but about 1 % of the true points go with them (Documentation/measurements.md).
    */
   bool RemoveFloatingPoints = false;
   /**
@@ -112,14 +112,14 @@ struct MlsParameters
    * tangent plane of the last pass passes within this many robust noise widths
    * of it (the spread's median movement so far), so that the far side of a
    * thin part or the other face of a sharp edge does not pull it (0 = off:
-   * the paper's kernel). Measured in the README: slightly better everywhere.
+   * the paper's kernel). Measured in Documentation/measurements.md: slightly better everywhere.
    */
   double SameSideTolerance = 3.0;
   /**
    * Two sheets in one spread (the faces of a thin part): when the heights of
    * the spread over the point's plane, in increasing order, jump by more than
    * this factor past the nearest quarter, only the points below the jump are
-   * fitted (0 = off: the paper's kernel). Measured in the README.
+   * fitted (0 = off: the paper's kernel). Measured in Documentation/measurements.md.
    */
   double SheetGapRatio = 2.0;
   /**
@@ -137,7 +137,7 @@ struct MlsParameters
    * surface vertices (0 = off, the paper). A sample lies within a few noise
    * widths of the surface it was taken from; an outlier that the keep margin
    * or a long spread radius let in does not, even when its neighbours are
-   * outliers too and its own fit hardly moves it. Measured in the README.
+   * outliers too and its own fit hardly moves it. Measured in Documentation/measurements.md.
    */
   double MaximumMoveNoiseWidths = 4.0;
   /**
@@ -149,7 +149,7 @@ struct MlsParameters
    * inflates the 128-point noise, and its fit lands it on the surface. A
    * sample of the noise band's tail is not so isolated: over a thin band it
    * lies within the spacing of its neighbours, and in a thick one its spread
-   * mates in the tail are nearly as sparse. Measured in the README.
+   * mates in the tail are nearly as sparse. Measured in Documentation/measurements.md.
    */
   double IsolatedMoveNoiseWidths = 3.5;
   static constexpr double IsolatedSpacingRatio = 1.25;
@@ -170,7 +170,7 @@ struct MlsParameters
    * the inside directions of the ball classification, and is skipped where
    * the noise hides the sides (UnresolvedNoise::WarningShare). Fewer votes
    * remove more of the groups and more true points where the noise is thick
-   * (README).
+   * (Documentation/measurements.md).
    */
   int OverSurfaceVotes = 4;
   static constexpr int OverSurfaceNeighbors = 16;
@@ -213,7 +213,7 @@ struct MlsParameters
    * it floats over, turned its way; the two faces of a thin part over another
    * part come closer than the noise and count twice the density, and the
    * sparse tail of a thick band has its own points between it and its sheet.
-   * Needs what the over-surface test needs. Measured in the README.
+   * Needs what the over-surface test needs. Measured in Documentation/measurements.md.
    */
   int LayerProbeVotes = 3;
   static constexpr double LayerProbeNearWidths = 3.0;
@@ -233,7 +233,7 @@ struct MlsParameters
    * fraction of the noise (a median of 0.2-0.3); a layer of outliers off the
    * surface, thick and sparse, leaves 3-5 times that. Needs Passes >= 2 and
    * a quadratic fit. Off by default: tree canopies in aerial scans leave such
-   * residuals too (README); 1.1 is the measured choice for closed scans.
+   * residuals too (Documentation/measurements.md); 1.1 is the measured choice for closed scans.
    */
   double MaximumResidualNoiseWidths = 0.0;
   /**
@@ -246,7 +246,7 @@ struct MlsParameters
    * DetailNoiseSpacingLimit spacings: there each fit spans a disc many noise
    * widths wide, so its bias can exceed the noise; where the noise is wider
    * the fits follow the detail, and the excess comes from parts thinner than
-   * the noise, where keeping offsets brings noise back. Measured in the README.
+   * the noise, where keeping offsets brings noise back. Measured in Documentation/measurements.md.
    */
   double DetailVarianceRatio = 1.5;
   static constexpr double DetailNoiseSpacingLimit = 1.3;

@@ -181,7 +181,7 @@ struct SpanningForest
  * Kruskal over the merged runs (heaviest first). The tree is cut into pieces
  * where it has to cross a bend (sharp edges, thin parts, unreliable normals):
  * each piece is voted on separately, so a wrong sign cannot travel far.
- * Measured: lower cuts flip more normals (README).
+ * Measured: lower cuts flip more normals (Documentation/measurements.md).
  */
 SpanningForest MaximumSpanningForest(std::vector<std::vector<Edge>>& runEdges, std::size_t m)
 {
