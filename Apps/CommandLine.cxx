@@ -702,6 +702,20 @@ const std::vector<Group>& Groups()
             Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
             f->SetDetailVarianceRatio(x);
           } },
+        { "--wide-fit-noise-widths",
+          nullptr,
+          "W",
+          "where the noise is thinner than about 0.9 spacings, also fit each point to 1.6 times "
+          "the spread floor's nearest points and move it toward that fit by 1 - d / (W local "
+          "noise widths) of the way, d being how far apart the two fits land; 0 = off",
+          "WideFitNoiseWidths",
+          [](Filter* f) { return Shown(f->GetWideFitNoiseWidths()); },
+          [](const std::string& o, const std::string& v, Filter* f, Settings&)
+          {
+            const double x = Real(o, v);
+            Require(x >= 0.0 && x <= 100.0, o, v, "in [0, 100]");
+            f->SetWideFitNoiseWidths(x);
+          } },
         { "--minimum-spread-size",
           nullptr,
           "N",

@@ -117,6 +117,7 @@ void SetParameter(dmls::PipelineParameters& p, const std::string& key, double v)
       { "movenoise", [](auto& q, double x) { q.Mls.MaximumMoveNoiseWidths = x; } },
       { "isolatedmove", [](auto& q, double x) { q.Mls.IsolatedMoveNoiseWidths = x; } },
       { "detailvariance", [](auto& q, double x) { q.Mls.DetailVarianceRatio = x; } },
+      { "widefit", [](auto& q, double x) { q.Mls.WideFitNoiseWidths = x; } },
       { "oversurface", [](auto& q, double x) { q.Mls.OverSurfaceVotes = static_cast<int>(x); } },
       { "layerprobe", [](auto& q, double x) { q.Mls.LayerProbeVotes = static_cast<int>(x); } },
       { "keepnoise", [](auto& q, double x) { q.Mls.KeepNoiseWidths = x; } },

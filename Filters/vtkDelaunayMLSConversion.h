@@ -160,6 +160,7 @@ dmls::MlsParameters MlsParametersOf(Filter& filter)
   parameters.LayerProbeVotes = filter.GetLayerProbeVotes();
   parameters.MaximumResidualNoiseWidths = filter.GetMaximumResidualNoiseWidths();
   parameters.DetailVarianceRatio = filter.GetDetailVarianceRatio();
+  parameters.WideFitNoiseWidths = filter.GetWideFitNoiseWidths();
   parameters.MinimumSpreadSize = filter.GetMinimumSpreadSize();
   parameters.SpreadFloorNoiseFactor = filter.GetSpreadFloorNoiseFactor();
   parameters.RemoveFloatingPoints = filter.GetRemoveFloatingPoints();
@@ -196,6 +197,7 @@ void PrintMlsProperties(ostream& os, vtkIndent indent, Filter& filter)
   os << indent << "LayerProbeVotes: " << filter.GetLayerProbeVotes() << "\n";
   os << indent << "MaximumResidualNoiseWidths: " << filter.GetMaximumResidualNoiseWidths() << "\n";
   os << indent << "DetailVarianceRatio: " << filter.GetDetailVarianceRatio() << "\n";
+  os << indent << "WideFitNoiseWidths: " << filter.GetWideFitNoiseWidths() << "\n";
   os << indent << "MinimumSpreadSize: " << filter.GetMinimumSpreadSize() << "\n";
   os << indent << "SpreadFloorNoiseFactor: " << filter.GetSpreadFloorNoiseFactor() << "\n";
   os << indent << "RemoveFloatingPoints: " << (filter.GetRemoveFloatingPoints() ? "On" : "Off")

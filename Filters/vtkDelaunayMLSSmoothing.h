@@ -33,7 +33,10 @@
  *    sheet of its own). Where the noise is thinner than 1.3 spacings, a point
  *    whose neighbours' offsets from their fits vary more than
  *    DetailVarianceRatio times the cloud's median keeps the excess share of
- *    its own offset (detail the fit flattens).
+ *    its own offset (detail the fit flattens). Where the noise is thinner than
+ *    about 0.9 spacings, each point also takes part of a fit to 1.6 times as
+ *    many nearest points, the more the nearer the two fits land
+ *    (WideFitNoiseWidths).
  *
  * The triangulation of the points is built once.
  *
@@ -532,6 +535,22 @@ public:
 
   ///@{
   /**
+   * Fit wider spreads where the noise is thin (default 1; 0 = off, the
+   * paper). Where the spread floor stays below 1.6 x MinimumSpreadSize
+   * (the local noise under about 0.9 spacings), every kept point is fitted
+   * again, every pass, to its 1.6 x MinimumSpreadSize nearest kept points;
+   * after the outlier tests, which measure the narrow fits, it moves toward
+   * that wide fit by 1 - d / (this many local noise widths) of the way, d
+   * being how far apart the two land. On flat and gently curved parts the
+   * two agree and more points average more noise away; at detail the wide
+   * fit flattens it, they part and the narrow fit stays.
+   */
+  vtkSetClampMacro(WideFitNoiseWidths, double, 0.0, 100.0);
+  vtkGetMacro(WideFitNoiseWidths, double);
+  ///@}
+
+  ///@{
+  /**
    * Extend a ball spread holding fewer points to this many nearest ones
    * (default 20; 0 = off), or more where the noise is thick (see
    * SpreadFloorNoiseFactor). At low noise the preliminary surface's edges are
@@ -678,6 +697,7 @@ protected:
   int LayerProbeVotes = 3;
   double MaximumResidualNoiseWidths = 0.0;
   double DetailVarianceRatio = 1.5;
+  double WideFitNoiseWidths = 1.0;
   int MinimumSpreadSize = 20;
   double SpreadFloorNoiseFactor = 34.0;
   bool RemoveFloatingPoints = false;

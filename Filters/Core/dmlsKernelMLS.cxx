@@ -141,6 +141,10 @@ private:
   void GatherSpreadsAndFit();
   /** The later passes, on the same spreads. */
   void FitLaterPasses();
+  /** Every pass again on wider spreads, into WidePositions. */
+  void FitWideSpreads();
+  /** After the tests, a kept point takes its wide fit where it agrees with the narrow one. */
+  void TakeWideFits();
   /**
    * The over-surface test and the layer probe need the sides, so the normals
    * are oriented before the tests, among every kept point, and stay so.
@@ -202,6 +206,10 @@ private:
   std::size_t Cap = 0;
   /** A ball spread with fewer points takes this many nearest (0 = off). */
   std::size_t Floor = 0;
+  /** The wide fits' spread size (0 = no wide fits). */
+  std::size_t WideSize = 0;
+  /** The progress range of the passes on the current spreads. */
+  double PassesFrom = 0.2, PassesTo = 0.9;
   double Margin = 0.0;
   bool ResidualTest = false;
   /** Per point: its nearest surface vertex. */
@@ -211,6 +219,8 @@ private:
   std::unique_ptr<KdTree> KeptTree;
   /** Jacobi passes: every fit of a pass reads the positions of the previous one. */
   std::vector<Vec3> Current, Next;
+  /** The wide fits' positions (FitWideSpreads); empty when there are none. */
+  std::vector<Vec3> WidePositions;
   std::vector<std::array<double, 6>> Hessians;
   std::vector<double> LastResidual;
   /** Per kept point (as KeptIndices orders them): its spread, as indices into Points, for every
@@ -276,7 +286,9 @@ MlsResult DelaunayKernelRun::Execute()
     this->SelectNearSurface();
     this->GatherSpreadsAndFit();
     this->FitLaterPasses();
+    this->FitWideSpreads();
     this->RemoveFailedPoints();
+    this->TakeWideFits();
     this->OrientAndRemoveFloatingPoints();
     this->KeepDetailAboveNoise();
     this->Finish();
@@ -359,7 +371,8 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
   const bool residualTest = this->ResidualTest;
   if (capFollowsNoise || floorFollowsNoise || parameters.KeepNoiseWidths > 0.0 ||
     parameters.MaximumMoveNoiseWidths > 0.0 || parameters.IsolatedMoveNoiseWidths > 0.0 ||
-    residualTest || (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
+    residualTest || parameters.WideFitNoiseWidths > 0.0 ||
+    (parameters.SheetGapRatio > 0.0 && parameters.SheetGapNoiseWidths > 0.0))
   {
     noise = parameters.KnownNoise.Noise > 0.0 ? parameters.KnownNoise
                                               : EstimateNoise(points, parameters.Threads);
@@ -398,6 +411,17 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
   }
   result.SpreadCap = cap;
   result.SpreadFloor = spreadFloor;
+  // Below the raise limit the floor keeps spreads small for detail's sake,
+  // while flat and gently curved parts would smooth better on more points.
+  const auto wide = static_cast<std::size_t>(
+    std::floor(MlsParameters::SpreadFloorRaiseLimit * parameters.MinimumSpreadSize));
+  this->WideSize = parameters.WideFitNoiseWidths > 0.0 && parameters.Spread == SpreadMode::Ball &&
+      noise.LocalNoise > 0.0 && spreadFloor < wide &&
+      (parameters.MaximumSpreadSize == 0 ||
+        wide <= static_cast<std::size_t>(parameters.MaximumSpreadSize))
+    ? wide
+    : 0;
+  this->PassesTo = this->WideSize > 0 ? 0.55 : 0.9;
   // Where the noise is thick against the spacing, the band reaches beyond the
   // spread radius of its surface vertex; the margin keeps its tails.
   this->Margin = parameters.KeepNoiseWidths * noise.Noise;
@@ -502,7 +526,7 @@ void DelaunayKernelRun::GatherSpreadsAndFit()
   next = points;
   hessians.assign(parameters.RemoveFloatingPoints ? n : 0, std::array<double, 6>{});
   lastResidual.assign(residualTest ? n : 0, -1.0);
-  const double passShare = 0.6 / parameters.Passes;
+  const double passShare = (this->PassesTo - this->PassesFrom) / parameters.Passes;
   // Spreads (as indices into `points`), stored once and reused by every pass.
   spreads.assign(keptIndices.size(), {});
   ParallelFor(
@@ -586,7 +610,7 @@ void DelaunayKernelRun::GatherSpreadsAndFit()
         this->FitFirstPass(k, i, s);
       }
     },
-    SubRange(progress, 0.2, 0.3 + passShare));
+    SubRange(progress, this->PassesFrom, this->PassesFrom + passShare));
   current.swap(next);
 }
 
@@ -603,7 +627,7 @@ void DelaunayKernelRun::FitLaterPasses()
   auto& current = this->Current;
   auto& next = this->Next;
   auto& spreads = this->Spreads;
-  const double passShare = 0.6 / parameters.Passes;
+  const double passShare = (this->PassesTo - this->PassesFrom) / parameters.Passes;
   const bool sameSide = parameters.SameSideTolerance > 0.0;
   std::vector<Vec3> previousNormals;
   std::vector<double> movedSoFar;
@@ -678,9 +702,102 @@ void DelaunayKernelRun::FitLaterPasses()
               current[i], *spread, current, result.SpreadRadius[s], parameters, true, noise.Noise));
         }
       },
-      SubRange(progress, 0.3 + pass * passShare, 0.3 + (pass + 1) * passShare));
+      SubRange(
+        progress, this->PassesFrom + pass * passShare, this->PassesFrom + (pass + 1) * passShare));
     current.swap(next);
   }
+}
+
+void DelaunayKernelRun::FitWideSpreads()
+{
+  if (this->WideSize == 0 || this->KeptIndices.empty())
+  {
+    return;
+  }
+  const std::vector<Vec3>& points = this->Points;
+  const MlsParameters& parameters = this->Parameters;
+  MlsResult& result = this->Result;
+  const auto& keptIndices = this->KeptIndices;
+  const auto& nearestSurface = this->NearestSurface;
+  const KdTree& keptTree = *this->KeptTree;
+  const std::size_t wide = this->WideSize;
+  // The narrow fits are the run's fits: the tests read them, their spreads
+  // and their normals; the wide positions wait for TakeWideFits.
+  std::vector<Vec3> narrowPositions = this->Current;
+  std::vector<Vec3> narrowNormals = result.Normals;
+  std::vector<std::uint8_t> narrowDegree = result.FitDegree;
+  std::vector<std::int32_t> narrowSize = result.SpreadSize;
+  std::vector<std::array<double, 6>> narrowHessians = this->Hessians;
+  std::vector<double> narrowResidual = this->LastResidual;
+  std::vector<std::vector<std::uint32_t>> narrowSpreads(keptIndices.size());
+  narrowSpreads.swap(this->Spreads);
+
+  this->PassesFrom = this->PassesTo;
+  this->PassesTo = 0.9;
+  const double passShare = (this->PassesTo - this->PassesFrom) / parameters.Passes;
+  this->Current = points;
+  this->Next = points;
+  ParallelFor(
+    keptIndices.size(),
+    parameters.Threads,
+    [&](std::size_t begin, std::size_t end)
+    {
+      std::vector<std::pair<double, KdTree::Index>> nearest;
+      for (std::size_t k = begin; k < end; ++k)
+      {
+        const std::uint32_t i = keptIndices[k];
+        const std::uint32_t s = result.OnSurface[i] ? i : nearestSurface[i];
+        const Vec3& center = parameters.Center == SpreadCenter::AtPoint ? points[i] : points[s];
+        keptTree.KNearest(center, wide, nearest);
+        std::vector<std::uint32_t>& spread = this->Spreads[k];
+        spread.reserve(nearest.size());
+        for (const auto& hit : nearest)
+        {
+          spread.push_back(keptIndices[hit.second]);
+        }
+        this->FitFirstPass(k, i, s);
+      }
+    },
+    SubRange(this->Progress, this->PassesFrom, this->PassesFrom + passShare));
+  this->Current.swap(this->Next);
+  this->FitLaterPasses();
+
+  // The tests after the passes measure the narrow fits: a wide fit pulls a
+  // floating group toward the surface beneath, out of the tests' reach.
+  this->WidePositions.swap(this->Current);
+  this->Current = std::move(narrowPositions);
+  result.Normals = std::move(narrowNormals);
+  result.FitDegree = std::move(narrowDegree);
+  result.SpreadSize = std::move(narrowSize);
+  this->Hessians = std::move(narrowHessians);
+  this->LastResidual = std::move(narrowResidual);
+  this->Spreads.swap(narrowSpreads);
+}
+
+void DelaunayKernelRun::TakeWideFits()
+{
+  if (this->WidePositions.empty())
+  {
+    return;
+  }
+  // The nearer the two fits land, the more of the way to the wide one a point
+  // goes: all of it where they coincide, none from the tolerance on.
+  const double tolerance = this->Parameters.WideFitNoiseWidths * this->Noise.LocalNoise;
+  for (std::uint32_t i : this->KeptIndices)
+  {
+    if (!this->Result.Kept[i])
+    {
+      continue;
+    }
+    const Vec3 toWide = this->WidePositions[i] - this->Current[i];
+    const double share = 1.0 - Norm(toWide) / tolerance;
+    if (share > 0.0)
+    {
+      this->Current[i] = this->Current[i] + share * toWide;
+      this->Result.Positions[i] = this->Current[i];
+    }
+  }
+  this->WidePositions = {};
 }
 
 bool DelaunayKernelRun::OrientForSideTests()

@@ -54,6 +54,10 @@ void MlsParameters::Validate() const
   {
     throw InvalidParameterError("DetailVarianceRatio must lie in [0, 100]");
   }
+  if (!(this->WideFitNoiseWidths >= 0.0 && this->WideFitNoiseWidths <= 100.0))
+  {
+    throw InvalidParameterError("WideFitNoiseWidths must lie in [0, 100]");
+  }
   if (!(this->IsolatedMoveNoiseWidths >= 0.0 && this->IsolatedMoveNoiseWidths <= 100.0))
   {
     throw InvalidParameterError("IsolatedMoveNoiseWidths must lie in [0, 100]");

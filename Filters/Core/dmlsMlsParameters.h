@@ -250,6 +250,18 @@ struct MlsParameters
    */
   double DetailVarianceRatio = 1.5;
   static constexpr double DetailNoiseSpacingLimit = 1.3;
+  /**
+   * Where the spread floor stays below its raise limit (the local noise
+   * under about 0.9 spacings), every kept point is fitted again, every pass,
+   * to its SpreadFloorRaiseLimit x MinimumSpreadSize nearest kept points
+   * (32); after the outlier tests, which measure the narrow fits, it moves
+   * toward that wide fit by 1 - d / (this many local noise widths) of the
+   * way, d being how far apart the two land (0 = off, the paper). On flat and
+   * gently curved parts the two agree and more points average more noise
+   * away; at detail the wide fit flattens it, they part and the narrow one
+   * stays. Measured in Documentation/measurements.md.
+   */
+  double WideFitNoiseWidths = 1.0;
   bool DropOutliers = true;
   /** The cloud's noise when already estimated (EstimateNoise); Noise 0 = estimate it here. */
   NoiseEstimate KnownNoise;

@@ -278,9 +278,10 @@ void CheckModel(const std::string& folder, const std::string& model)
   dmlsbench::CaseSpec spec = Spec(15000, 0.005, 3);
   const dmlsbench::NoisyCase clean = truth.Make(spec);
   const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, clean);
-  // Measured at 15K points: 0.395 / 0.406 (triceratops / bunny00; 0.402 / 0.411 with every
-  // point projected onto its fit, 0.440 / 0.421 with the floor fixed at 20 points, 0.49-0.50
-  // before ball spreads had one); k-NN MLS at its best k (40): 0.427 / 0.431.
+  // Measured at 15K points: 0.394 / 0.376 (triceratops / bunny00; 0.403 / 0.383 with every
+  // point projected onto its fit, 0.395 / 0.406 without the wide fits, 0.440 / 0.418 with the
+  // floor fixed at 20 points and no wide fits, 0.49-0.50 before ball spreads had a floor);
+  // k-NN MLS at its best k (40): 0.427 / 0.431.
   Check(m.Ratio <= 0.5, model + ": noise only, RMS ratio", m.Ratio, 0.5);
   Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
   // Measured: 3.1 % (triceratops), 1.2 % (bunny00) of the normals point inward.
@@ -288,26 +289,47 @@ void CheckModel(const std::string& folder, const std::string& model)
   double bestKnn = 1e9;
   for (int k : { 10, 20, 40 })
     bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
-  // Measured: 0.94x and 0.95x of the best k-NN MLS (1.03x and 0.98x with the floor fixed).
+  // Measured: 0.92x and 0.87x of the best k-NN MLS (1.03x and 0.97x with the floor fixed).
   Check(
     m.Ratio < bestKnn, model + ": ratio below the best k-NN MLS (k=10,20,40)", m.Ratio, bestKnn);
   Check(sameForThreads, model + ": 1 and 2 threads give identical output", sameForThreads, 1);
   // The spread floor raised with the local noise (here about a spacing thick:
-  // 30-32 points), against the fixed floor of 20. Measured: 0.91x / 0.98x.
-  const Measure fixedFloor =
-    RunDelaunayMLS(truth, clean, WithMls(&dmls::MlsParameters::SpreadFloorNoiseFactor, 0.0));
-  PrintComparison(model + ": noise only, spread floor raised with the noise", m, fixedFloor);
+  // 30-32 points), against the fixed floor of 20, both without the wide fits
+  // (which the fixed floor would call). Measured: 0.90x / 0.97x.
+  dmls::PipelineParameters narrowOnly = WithMls(&dmls::MlsParameters::WideFitNoiseWidths, 0.0);
+  const Measure raisedFloor = RunDelaunayMLS(truth, clean, narrowOnly);
+  narrowOnly.Mls.SpreadFloorNoiseFactor = 0.0;
+  const Measure fixedFloor = RunDelaunayMLS(truth, clean, narrowOnly);
+  PrintComparison(
+    model + ": noise only, spread floor raised with the noise", raisedFloor, fixedFloor);
   CheckRelative(
-    m.Ratio, fixedFloor.Ratio, 0.99, model + ": noise only, ratio, raised / fixed floor");
+    raisedFloor.Ratio, fixedFloor.Ratio, 0.99, model + ": noise only, ratio, raised / fixed floor");
 
   // Detail kept where the offsets of a point's neighbours vary more than noise
   // does (here the noise is about a spacing thick, under the 1.3 spacings that
-  // switch it on). Measured: 0.983x / 0.988x.
+  // switch it on). Measured: 0.979x / 0.981x.
   const Measure flattened =
     RunDelaunayMLS(truth, clean, WithMls(&dmls::MlsParameters::DetailVarianceRatio, 0.0));
   PrintComparison(model + ": noise only, detail kept / all projected", m, flattened);
   CheckRelative(
     m.Ratio, flattened.Ratio, 0.995, model + ": noise only, ratio, detail kept / all projected");
+
+  // Wide fits where the noise is thin (sigma = 0.25 %, about half a spacing:
+  // the floor stays at 20 points, the wide fits take 32). Measured: 0.92x / 0.91x
+  // (triceratops 0.422 against 0.457, bunny00 0.396 against 0.437).
+  spec.NoiseFraction = 0.0025;
+  const dmlsbench::NoisyCase thin = truth.Make(spec);
+  const Measure wide = RunDelaunayMLS(truth, thin, Parameters(0));
+  const Measure narrow =
+    RunDelaunayMLS(truth, thin, WithMls(&dmls::MlsParameters::WideFitNoiseWidths, 0.0));
+  PrintComparison(model + ": sigma 0.25 %, wide fits / narrow only", wide, narrow);
+  CheckRelative(
+    wide.Ratio, narrow.Ratio, 0.97, model + ": sigma 0.25 %, ratio, wide fits / narrow only");
+  Check(wide.TrueLost == narrow.TrueLost,
+    model + ": sigma 0.25 %, the wide fits remove nothing",
+    wide.TrueLost,
+    narrow.TrueLost);
+  spec.NoiseFraction = 0.005;
 
   // Orientation where the noisy band is thicker than the spacing (sigma = 1 %).
   // Measured: 8.2 % and 3.5 % inward (per-point inside directions alone: 19 % and 35 %).
@@ -321,6 +343,13 @@ void CheckModel(const std::string& folder, const std::string& model)
     model + ": sigma 1 %, ratio the same without the detail step",
     rough.Ratio,
     roughFlattened.Ratio);
+  // The floor is raised to its limit there: no wide fits.
+  const Measure roughNarrow =
+    RunDelaunayMLS(truth, truth.Make(spec), WithMls(&dmls::MlsParameters::WideFitNoiseWidths, 0.0));
+  Check(rough.Ratio == roughNarrow.Ratio,
+    model + ": sigma 1 %, ratio the same without the wide fits",
+    rough.Ratio,
+    roughNarrow.Ratio);
   spec.NoiseFraction = 0.005;
 
   spec.UniformOutliers = 0.02;
@@ -605,8 +634,10 @@ void CheckLargerClouds(const std::string& folder)
     // the far face, which sits only 1.5-2x above the near face's highest
     // points. A split at a jump of under 2x that is wider than 0.75 noise
     // widths keeps the far face out. Measured: 99th-percentile error there
-    // 0.83 of the noisy input's, 0.96 with the ratio-2 split alone (the
-    // benchmark's thin-part column, thin by its reference samples: 0.98 / 1.03).
+    // 0.74 of the noisy input's, 0.81 with the ratio-2 split alone, both
+    // without the wide fits (0.83 / 0.96 when the split came in; the
+    // benchmark's thin-part column, thin by its reference samples, read
+    // 0.98 / 1.03 then); with the wide fits 0.77.
     const dmlsbench::GroundTruth truth(folder + "/bunny00.off");
     dmlsbench::CaseSpec spec = Spec(20000, 0.0025, 1);
     const dmlsbench::NoisyCase quiet = truth.Make(spec);
@@ -616,28 +647,34 @@ void CheckLargerClouds(const std::string& folder)
       mean += d / spacing.size();
     const double thin = 4.0 * mean;
     const double noisy = ThinP99(truth, quiet.Points, thin);
-    auto smoothedThinP99 = [&](double sheetGapNoiseWidths)
+    // The split is compared without the wide fits, whose 32 nearest reach
+    // farther across than the 20-point spreads it splits.
+    auto smoothedThinP99 = [&](double sheetGapNoiseWidths, double wideFitNoiseWidths)
     {
       std::vector<dmls::Vec3> output;
-      RunDelaunayMLS(truth,
-        quiet,
-        WithMls(&dmls::MlsParameters::SheetGapNoiseWidths, sheetGapNoiseWidths),
-        &output);
+      dmls::PipelineParameters parameters =
+        WithMls(&dmls::MlsParameters::SheetGapNoiseWidths, sheetGapNoiseWidths);
+      parameters.Mls.WideFitNoiseWidths = wideFitNoiseWidths;
+      RunDelaunayMLS(truth, quiet, parameters, &output);
       return ThinP99(truth, output, thin);
     };
-    const double defaults = smoothedThinP99(dmls::MlsParameters().SheetGapNoiseWidths);
-    const double ratioOnly = smoothedThinP99(0.0);
+    const dmls::MlsParameters defaultMls;
+    const double defaults =
+      smoothedThinP99(defaultMls.SheetGapNoiseWidths, defaultMls.WideFitNoiseWidths);
+    const double split = smoothedThinP99(defaultMls.SheetGapNoiseWidths, 0.0);
+    const double ratioOnly = smoothedThinP99(0.0, 0.0);
     std::printf(
-      "bunny00 20K sigma 0.25 %%: thin-part p99 / noisy p99: %.3f defaults, %.3f with the "
-      "ratio split alone\n",
+      "bunny00 20K sigma 0.25 %%: thin-part p99 / noisy p99: %.3f defaults, without the wide "
+      "fits %.3f, and with the ratio split alone %.3f\n",
       defaults / noisy,
+      split / noisy,
       ratioOnly / noisy);
     Check(
       defaults <= noisy, "bunny00 20K sigma 0.25 %: thin-part p99 / noisy", defaults / noisy, 1.0);
-    CheckRelative(defaults,
+    CheckRelative(split,
       ratioOnly,
       0.93,
-      "bunny00 20K sigma 0.25 %: thin-part p99, defaults / ratio split alone");
+      "bunny00 20K sigma 0.25 %: thin-part p99, split / ratio split alone (no wide fits)");
   }
 }
 } // namespace

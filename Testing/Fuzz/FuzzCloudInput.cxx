@@ -214,6 +214,7 @@ dmls::PipelineParameters MakeParameters(ByteReader& input, int& secondThreads)
   mls.IsolatedMoveNoiseWidths = ((a ^ c) & 8) ? 0.0 : 3.0;
   mls.MaximumResidualNoiseWidths = ((a ^ b) & 16) ? 1.1 : 0.0;
   mls.DetailVarianceRatio = ((a ^ c) & 16) ? 0.0 : 1.5;
+  mls.WideFitNoiseWidths = ((a ^ c) & 32) ? 0.0 : 1.0;
   mls.MinimumSpreadSize = (c & 4) ? 0 : std::min(mls.MaximumSpreadSize, 20);
   mls.SpreadFloorNoiseFactor = ((b ^ c) & 4) ? 0.0 : 34.0;
   mls.RadiusClamp = (b & 32) ? 2.0 : 0.0;

@@ -182,6 +182,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   filter->SetIsolatedMoveNoiseWidths(parameters.Mls.IsolatedMoveNoiseWidths);
   filter->SetMaximumResidualNoiseWidths(parameters.Mls.MaximumResidualNoiseWidths);
   filter->SetDetailVarianceRatio(parameters.Mls.DetailVarianceRatio);
+  filter->SetWideFitNoiseWidths(parameters.Mls.WideFitNoiseWidths);
   filter->SetMinimumSpreadSize(parameters.Mls.MinimumSpreadSize);
   filter->SetSpreadFloorNoiseFactor(parameters.Mls.SpreadFloorNoiseFactor);
   filter->SetRemoveFloatingPoints(parameters.Mls.RemoveFloatingPoints);

@@ -35,7 +35,7 @@ NON_DEFAULTS = {
         "TraverseSparseCells": 0, "OutlierSpacingFactor": 4.0, "LeaveOutSparsePoints": 0, "SampleSide": 1, "CoconeAngle": 25.0,
         "MaximumEdgeFactor": 6.0, "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 1,
         "PolynomialDegree": 1, "NumberOfPasses": 3, "MinimumPointsQuadratic": 8, "MinimumPointsPlane": 4,
-        "RadiusClamp": 4.0, "ResidualThreshold": 6.0, "SameSideTolerance": 2.0, "SheetGapRatio": 3.0, "SheetGapNoiseWidths": 1.5, "MaximumSpreadSize": 40, "SpreadSizeNoiseFactor": 10.0, "KeepNoiseWidths": 2.0, "MaximumMoveNoiseWidths": 6.0, "IsolatedMoveNoiseWidths": 2.0, "OverSurfaceVotes": 8, "LayerProbeVotes": 5, "MaximumResidualNoiseWidths": 2.0, "DetailVarianceRatio": 2.0, "MinimumSpreadSize": 12, "SpreadFloorNoiseFactor": 20.0, "RemoveFloatingPoints": 1, "DropOutliers": 0, "GenerateBalls": 1,
+        "RadiusClamp": 4.0, "ResidualThreshold": 6.0, "SameSideTolerance": 2.0, "SheetGapRatio": 3.0, "SheetGapNoiseWidths": 1.5, "MaximumSpreadSize": 40, "SpreadSizeNoiseFactor": 10.0, "KeepNoiseWidths": 2.0, "MaximumMoveNoiseWidths": 6.0, "IsolatedMoveNoiseWidths": 2.0, "OverSurfaceVotes": 8, "LayerProbeVotes": 5, "MaximumResidualNoiseWidths": 2.0, "DetailVarianceRatio": 2.0, "WideFitNoiseWidths": 2.0, "MinimumSpreadSize": 12, "SpreadFloorNoiseFactor": 20.0, "RemoveFloatingPoints": 1, "DropOutliers": 0, "GenerateBalls": 1,
         "GenerateFinalSurface": 1, "NumberOfThreads": 2, "Labeling": 1, "SparseSampleFactor": 4.0, "SparseLayerFactor": 2.0,
         "EdgeSpacingFactor": 5.0, "MinimumComponentFraction": 0.1, "SpreadScale": 1.2,
         "ManifoldSurface": 1, "MaximumHoleEdges": 5, "WatertightFinalSurface": 1,
@@ -52,7 +52,7 @@ NON_DEFAULTS = {
     "DelaunayMLSKernelSmoothing": {
         "SpreadMode": 0, "SpreadCenter": 1, "Kernel": 1, "KeepRule": 1, "PolynomialDegree": 1,
         "NumberOfPasses": 3, "MinimumPointsQuadratic": 7, "MinimumPointsPlane": 4, "RadiusClamp": 3.0,
-        "ResidualThreshold": 5.0, "SameSideTolerance": 0.0, "SheetGapRatio": 0.0, "SheetGapNoiseWidths": 0.0, "MaximumSpreadSize": 50, "SpreadSizeNoiseFactor": 0.0, "KeepNoiseWidths": 0.0, "MaximumMoveNoiseWidths": 0.0, "IsolatedMoveNoiseWidths": 0.0, "OverSurfaceVotes": 0, "LayerProbeVotes": 0, "MaximumResidualNoiseWidths": 1.5, "DetailVarianceRatio": 0.0, "MinimumSpreadSize": 0, "SpreadFloorNoiseFactor": 0.0, "RemoveFloatingPoints": 1, "DropOutliers": 0, "NumberOfThreads": 1, "SpreadScale": 0.8,
+        "ResidualThreshold": 5.0, "SameSideTolerance": 0.0, "SheetGapRatio": 0.0, "SheetGapNoiseWidths": 0.0, "MaximumSpreadSize": 50, "SpreadSizeNoiseFactor": 0.0, "KeepNoiseWidths": 0.0, "MaximumMoveNoiseWidths": 0.0, "IsolatedMoveNoiseWidths": 0.0, "OverSurfaceVotes": 0, "LayerProbeVotes": 0, "MaximumResidualNoiseWidths": 1.5, "DetailVarianceRatio": 0.0, "WideFitNoiseWidths": 0.0, "MinimumSpreadSize": 0, "SpreadFloorNoiseFactor": 0.0, "RemoveFloatingPoints": 1, "DropOutliers": 0, "NumberOfThreads": 1, "SpreadScale": 0.8,
     },
 }
 
