@@ -705,7 +705,7 @@ const std::vector<Group>& Groups()
         { "--wide-fit-noise-widths",
           nullptr,
           "W",
-          "where the noise is thinner than about 0.9 spacings, also fit each point to 1.6 times "
+          "where the noise is thinner than about 0.75 spacings, also fit each point to 1.6 times "
           "the spread floor's nearest points and move it toward that fit by 1 - d / (W local "
           "noise widths) of the way, d being how far apart the two fits land; 0 = off",
           "WideFitNoiseWidths",

@@ -26,9 +26,10 @@
  * (BALL, default). NumberOfPasses Jacobi passes are made. Where the noise is
  * thinner than 1.3 spacings, a point whose neighbours' offsets from their fits
  * vary more than DetailVarianceRatio times the cloud's median keeps the excess
- * share of its own offset. Where the noise is thinner than about 0.9
- * spacings, each point also takes part of a fit to 1.6 times as many nearest
- * points, the more the nearer the two fits land (WideFitNoiseWidths).
+ * share of its own offset. Where the noise is thinner than about 0.75
+ * spacings, each point also takes part of a fit to its 1.6 x
+ * MinimumSpreadSize nearest points, the more the nearer the two fits land
+ * (WideFitNoiseWidths).
  * Normals are oriented outward when input 0 carries
  * the classifier's `InsideDirection` array.
  *
@@ -287,8 +288,8 @@ public:
   ///@{
   /**
    * Fit wider spreads where the noise is thin (default 1; 0 = off, the
-   * paper). Where the spread floor stays below 1.6 x MinimumSpreadSize
-   * (the local noise under about 0.9 spacings), every kept point is fitted
+   * paper). Where 1.6 x MinimumSpreadSize is at least 1.2 times the spread
+   * floor (the local noise under about 0.75 spacings), every kept point is fitted
    * again, every pass, to its 1.6 x MinimumSpreadSize nearest kept points;
    * after the outlier tests, which measure the narrow fits, it moves toward
    * that wide fit by 1 - d / (this many local noise widths) of the way, d

@@ -34,8 +34,8 @@
  *    whose neighbours' offsets from their fits vary more than
  *    DetailVarianceRatio times the cloud's median keeps the excess share of
  *    its own offset (detail the fit flattens). Where the noise is thinner than
- *    about 0.9 spacings, each point also takes part of a fit to 1.6 times as
- *    many nearest points, the more the nearer the two fits land
+ *    about 0.75 spacings, each point also takes part of a fit to its 1.6 x
+ *    MinimumSpreadSize nearest points, the more the nearer the two fits land
  *    (WideFitNoiseWidths).
  *
  * The triangulation of the points is built once.
@@ -536,8 +536,8 @@ public:
   ///@{
   /**
    * Fit wider spreads where the noise is thin (default 1; 0 = off, the
-   * paper). Where the spread floor stays below 1.6 x MinimumSpreadSize
-   * (the local noise under about 0.9 spacings), every kept point is fitted
+   * paper). Where 1.6 x MinimumSpreadSize is at least 1.2 times the spread
+   * floor (the local noise under about 0.75 spacings), every kept point is fitted
    * again, every pass, to its 1.6 x MinimumSpreadSize nearest kept points;
    * after the outlier tests, which measure the narrow fits, it moves toward
    * that wide fit by 1 - d / (this many local noise widths) of the way, d

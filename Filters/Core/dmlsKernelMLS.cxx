@@ -413,10 +413,12 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
   result.SpreadFloor = spreadFloor;
   // Below the raise limit the floor keeps spreads small for detail's sake,
   // while flat and gently curved parts would smooth better on more points.
+  // A wide fit with under a fifth more points than the floor averages little
+  // more noise away, yet moves points all the same.
   const auto wide = static_cast<std::size_t>(
     std::floor(MlsParameters::SpreadFloorRaiseLimit * parameters.MinimumSpreadSize));
   this->WideSize = parameters.WideFitNoiseWidths > 0.0 && parameters.Spread == SpreadMode::Ball &&
-      noise.LocalNoise > 0.0 && spreadFloor < wide &&
+      noise.LocalNoise > 0.0 && 5 * wide >= 6 * spreadFloor &&
       (parameters.MaximumSpreadSize == 0 ||
         wide <= static_cast<std::size_t>(parameters.MaximumSpreadSize))
     ? wide

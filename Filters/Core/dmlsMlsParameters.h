@@ -251,10 +251,10 @@ struct MlsParameters
   double DetailVarianceRatio = 1.5;
   static constexpr double DetailNoiseSpacingLimit = 1.3;
   /**
-   * Where the spread floor stays below its raise limit (the local noise
-   * under about 0.9 spacings), every kept point is fitted again, every pass,
-   * to its SpreadFloorRaiseLimit x MinimumSpreadSize nearest kept points
-   * (32); after the outlier tests, which measure the narrow fits, it moves
+   * Where SpreadFloorRaiseLimit x MinimumSpreadSize (32) is at least 1.2
+   * times the spread floor (the local noise under about 0.75 spacings), every
+   * kept point is fitted again, every pass, to that many nearest kept points;
+   * after the outlier tests, which measure the narrow fits, it moves
    * toward that wide fit by 1 - d / (this many local noise widths) of the
    * way, d being how far apart the two land (0 = off, the paper). On flat and
    * gently curved parts the two agree and more points average more noise

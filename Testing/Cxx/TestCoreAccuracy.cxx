@@ -278,10 +278,10 @@ void CheckModel(const std::string& folder, const std::string& model)
   dmlsbench::CaseSpec spec = Spec(15000, 0.005, 3);
   const dmlsbench::NoisyCase clean = truth.Make(spec);
   const auto [m, sameForThreads] = RunOnOneAndTwoThreads(truth, clean);
-  // Measured at 15K points: 0.394 / 0.376 (triceratops / bunny00; 0.403 / 0.383 with every
-  // point projected onto its fit, 0.395 / 0.406 without the wide fits, 0.440 / 0.418 with the
-  // floor fixed at 20 points and no wide fits, 0.49-0.50 before ball spreads had a floor);
-  // k-NN MLS at its best k (40): 0.427 / 0.431.
+  // Measured at 15K points: 0.395 / 0.376 (triceratops / bunny00; 0.402 / 0.383 with every
+  // point projected onto its fit, 0.395 / 0.406 without the wide fits, which triceratops's
+  // raised floor keeps off, 0.440 / 0.418 with the floor fixed at 20 points and no wide fits,
+  // 0.49-0.50 before ball spreads had a floor); k-NN MLS at its best k (40): 0.427 / 0.431.
   Check(m.Ratio <= 0.5, model + ": noise only, RMS ratio", m.Ratio, 0.5);
   Check(m.TrueLost <= 0.005, model + ": noise only, true points lost", m.TrueLost, 0.005);
   // Measured: 3.1 % (triceratops), 1.2 % (bunny00) of the normals point inward.
@@ -289,7 +289,7 @@ void CheckModel(const std::string& folder, const std::string& model)
   double bestKnn = 1e9;
   for (int k : { 10, 20, 40 })
     bestKnn = std::min(bestKnn, KnnRatio(truth, clean, k));
-  // Measured: 0.92x and 0.87x of the best k-NN MLS (1.03x and 0.97x with the floor fixed).
+  // Measured: 0.93x and 0.87x of the best k-NN MLS (1.03x and 0.97x with the floor fixed).
   Check(
     m.Ratio < bestKnn, model + ": ratio below the best k-NN MLS (k=10,20,40)", m.Ratio, bestKnn);
   Check(sameForThreads, model + ": 1 and 2 threads give identical output", sameForThreads, 1);
@@ -307,7 +307,7 @@ void CheckModel(const std::string& folder, const std::string& model)
 
   // Detail kept where the offsets of a point's neighbours vary more than noise
   // does (here the noise is about a spacing thick, under the 1.3 spacings that
-  // switch it on). Measured: 0.979x / 0.981x.
+  // switch it on). Measured: 0.983x / 0.981x.
   const Measure flattened =
     RunDelaunayMLS(truth, clean, WithMls(&dmls::MlsParameters::DetailVarianceRatio, 0.0));
   PrintComparison(model + ": noise only, detail kept / all projected", m, flattened);

@@ -134,7 +134,7 @@ int main()
       paper,
       ratioSplit,
       defaults);
-    // Measured: 0.40 and 0.85 of the paper's kernel's RMS, 0.61 and 1.64 of
+    // Measured: 0.39 and 0.85 of the paper's kernel's RMS, 0.60 and 1.64 of
     // the input's. Half a spacing of noise blurs the gap between the faces
     // (six noise widths apart), and the result stays above the input's there.
     const bool quiet = sigma < 0.004;
