@@ -143,7 +143,7 @@ private:
   void FitLaterPasses();
   /** Every pass again on wider spreads, into WidePositions. */
   void FitWideSpreads();
-  /** After the tests, a kept point takes its wide fit where it agrees with the narrow one. */
+  /** After the tests, each kept point moves toward its wide fit, the more the nearer they land. */
   void TakeWideFits();
   /**
    * The over-surface test and the layer probe need the sides, so the normals
@@ -393,12 +393,14 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
   // detailed surface under thin noise keeps 20-point spreads.
   std::size_t& spreadFloor = this->Floor;
   spreadFloor = static_cast<std::size_t>(parameters.MinimumSpreadSize);
+  // The raise limit is also the wide fits' spread size.
+  const double floorLimit =
+    std::floor(MlsParameters::SpreadFloorRaiseLimit * parameters.MinimumSpreadSize);
   if (floorFollowsNoise && noise.Spacing > 0.0)
   {
     const double localToSpacing = noise.LocalNoise / noise.Spacing;
     double raised = std::round(parameters.SpreadFloorNoiseFactor * localToSpacing);
-    raised = std::min(
-      raised, std::floor(MlsParameters::SpreadFloorRaiseLimit * parameters.MinimumSpreadSize));
+    raised = std::min(raised, floorLimit);
     if (parameters.MaximumSpreadSize > 0)
     {
       raised = std::min(raised, static_cast<double>(parameters.MaximumSpreadSize));
@@ -415,8 +417,7 @@ void DelaunayKernelRun::EstimateNoiseAndCap()
   // while flat and gently curved parts would smooth better on more points.
   // A wide fit with under a fifth more points than the floor averages little
   // more noise away, yet moves points all the same.
-  const auto wide = static_cast<std::size_t>(
-    std::floor(MlsParameters::SpreadFloorRaiseLimit * parameters.MinimumSpreadSize));
+  const auto wide = static_cast<std::size_t>(floorLimit);
   this->WideSize = parameters.WideFitNoiseWidths > 0.0 && parameters.Spread == SpreadMode::Ball &&
       noise.LocalNoise > 0.0 && 5 * wide >= 6 * spreadFloor &&
       (parameters.MaximumSpreadSize == 0 ||
@@ -725,7 +726,8 @@ void DelaunayKernelRun::FitWideSpreads()
   const std::size_t wide = this->WideSize;
   // The narrow fits are the run's fits: the tests read them, their spreads
   // and their normals; the wide positions wait for TakeWideFits.
-  std::vector<Vec3> narrowPositions = this->Current;
+  std::vector<Vec3> narrowPositions;
+  narrowPositions.swap(this->Current);
   std::vector<Vec3> narrowNormals = result.Normals;
   std::vector<std::uint8_t> narrowDegree = result.FitDegree;
   std::vector<std::int32_t> narrowSize = result.SpreadSize;
